@@ -48,6 +48,7 @@ struct PlanOptions {
   std::string inject_fault;
   int workers = 0;  // 0: the default for the executor
   int threads_per_worker = 1;
+  int lookahead = 0;  // 0: auto
   double worker_timeout_s = 300.0;
   std::string from;                  // replanning: "LON,LAT" (geodetic) or "X,Y"
   std::string at;                    // replanning: ISO UTC (geodetic) or a time (cartesian)
@@ -164,6 +165,7 @@ ExecutorConfig executor_config(const PlanOptions& o) {
     c.workers = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   }
   c.threads_per_worker = o.threads_per_worker;
+  c.lookahead = o.lookahead;
   if (c.kind == ExecutorKind::hybrid && o.threads_per_worker <= 1) {
     c.threads_per_worker = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   }
@@ -487,6 +489,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   plan_cmd->add_option("--level", plan.level, "Parallel level: profiles (the paper's P-TVE) | expansion | missions")
       ->check(CLI::IsMember({"profiles", "expansion", "missions"}));
+  plan_cmd->add_option("--lookahead", plan.lookahead,
+                       "Expansions costed per batch: the expanded node and the next ones in the queue "
+                       "(0: auto, 4 for parallel executors at the expansion level, else 1)")
+      ->check(CLI::Range(0, max_lookahead));
   plan_cmd->add_option("--idle", plan.idle, "Idle MPI workers: busy (blocking receive) | sleep:MS (probe, sleep MS ms)");
   plan_cmd->add_option("--depart-window", plan.depart_window,
                        "T0:T1:DT: plan every departure T0, T0+DT, ... <= T1 (time units); keep the least travel time");

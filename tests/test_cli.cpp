@@ -79,6 +79,27 @@ TEST(CliPlan, AlgorithmOptionOverridesTheMission) {
   EXPECT_TRUE(contains(bad.err, "--algorithm")) << bad.err;
 }
 
+TEST(CliPlan, LookaheadOptionGivesTheSameRouteAndReportsItself) {
+  const CliRun plain = run_cli({"plan", example, "--json"});
+  const CliRun ahead = run_cli({"plan", example, "--json", "--lookahead", "4"});
+  ASSERT_EQ(plain.code, 0) << describe(plain);
+  ASSERT_EQ(ahead.code, 0) << describe(ahead);
+  const nlohmann::json a = nlohmann::json::parse(plain.out);
+  const nlohmann::json b = nlohmann::json::parse(ahead.out);
+  EXPECT_EQ(a.at("stats").at("lookahead"), 1);  // auto: 1 for the serial executor
+  EXPECT_EQ(b.at("stats").at("lookahead"), 4);
+  EXPECT_GT(b.at("stats").at("lookahead_hits").get<int>(), 0);
+  EXPECT_LT(b.at("stats").at("dispatch_rounds"), a.at("stats").at("dispatch_rounds"));
+  EXPECT_EQ(a.at("legs"), b.at("legs"));
+  EXPECT_EQ(a.at("arrival_time"), b.at("arrival_time"));
+
+  for (const char* bad : {"65", "-1", "x"}) {
+    const CliRun r = run_cli({"plan", example, "--lookahead", bad});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_TRUE(contains(r.err, "--lookahead")) << r.err;
+  }
+}
+
 TEST(CliPlan, NoRouteExitsThreeWithStatusNoRoute) {
   const TempDir dir;
   const std::string out = dir.file("route.xml");

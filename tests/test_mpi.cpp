@@ -55,12 +55,21 @@ void expect_same_route(const nlohmann::json& expected, const nlohmann::json& act
   EXPECT_EQ(actual.at("status"), expected.at("status"));
   EXPECT_EQ(actual.at("arrival_time"), expected.at("arrival_time"));
   EXPECT_EQ(actual.at("legs"), expected.at("legs"));
-  EXPECT_EQ(actual.at("stats").at("profile_evaluations"), expected.at("stats").at("profile_evaluations"));
-  EXPECT_EQ(actual.at("stats").at("integration_steps"), expected.at("stats").at("integration_steps"));
+  EXPECT_EQ(actual.at("stats").at("nodes_expanded"), expected.at("stats").at("nodes_expanded"));
+}
+
+// The work done depends on the lookahead alone, not on who did it.
+void expect_same_work(const nlohmann::json& expected, const nlohmann::json& actual) {
+  for (const char* key : {"lookahead", "lookahead_hits", "edges_evaluated", "profile_evaluations",
+                          "integration_steps"}) {
+    EXPECT_EQ(actual.at("stats").at(key), expected.at("stats").at(key)) << key;
+  }
 }
 
 TEST_F(Mpi, EveryLevelAndRankCountGivesTheSerialRouteBitForBit) {
   const nlohmann::json serial = serial_json();
+  const nlohmann::json serial_lookahead = serial_json({"--lookahead", "4"});
+  expect_same_route(serial, serial_lookahead);
   for (const char* level : {"profiles", "expansion"}) {
     for (int ranks : {2, 3, 4}) {
       SCOPED_TRACE(std::string(level) + " on " + std::to_string(ranks) + " ranks");
@@ -68,6 +77,8 @@ TEST_F(Mpi, EveryLevelAndRankCountGivesTheSerialRouteBitForBit) {
       ASSERT_EQ(r.code, 0) << describe(r);
       const nlohmann::json j = nlohmann::json::parse(r.out);
       expect_same_route(serial, j);
+      // Auto lookahead: 4 at the expansion level, 1 (the paper's) at the profiles level.
+      expect_same_work(std::string(level) == "expansion" ? serial_lookahead : serial, j);
       EXPECT_EQ(j.at("stats").at("executor"), "mpi");
       EXPECT_EQ(j.at("stats").at("level"), level);
       EXPECT_EQ(j.at("stats").at("workers"), ranks - 1);
@@ -89,13 +100,29 @@ TEST_F(Mpi, ProfilesLevelNeedsCeilPOverWRoundsPerEdge) {
 }
 
 TEST_F(Mpi, HybridAndSleepingWorkersGiveTheSameRoute) {
-  const nlohmann::json serial = serial_json();
-  const CliRun hybrid = mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "2"});
+  const nlohmann::json serial = serial_json({"--lookahead", "2"});
+  const CliRun hybrid =
+      mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "2", "--lookahead", "2"});
   ASSERT_EQ(hybrid.code, 0) << describe(hybrid);
   expect_same_route(serial, nlohmann::json::parse(hybrid.out));
-  const CliRun sleeping = mpirun(3, {"plan", mission, "--json", "--executor", "mpi", "--idle", "sleep:5"});
+  expect_same_work(serial, nlohmann::json::parse(hybrid.out));
+  const CliRun sleeping =
+      mpirun(3, {"plan", mission, "--json", "--executor", "mpi", "--idle", "sleep:5", "--lookahead", "2"});
   ASSERT_EQ(sleeping.code, 0) << describe(sleeping);
   expect_same_route(serial, nlohmann::json::parse(sleeping.out));
+  expect_same_work(serial, nlohmann::json::parse(sleeping.out));
+}
+
+// Regression: bundles and results above Open MPI's eager limit (4 KiB in
+// shared memory) used to deadlock, the master blocked sending a worker its
+// next bundle while the worker was blocked sending its result.
+TEST_F(Mpi, BundlesAboveTheEagerLimitDoNotDeadlock) {
+  const nlohmann::json serial = serial_json({"--lookahead", "8"});
+  const CliRun r =
+      mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "100", "--lookahead", "8"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  expect_same_route(serial, nlohmann::json::parse(r.out));
+  expect_same_work(serial, nlohmann::json::parse(r.out));
 }
 
 TEST_F(Mpi, MissionsLevelSweepMatchesTheThreadsSweep) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <limits>
+#include <map>
 #include <set>
 #include <thread>
 #include <string>
@@ -38,7 +39,8 @@ Mission random_mission(std::mt19937_64& rng) {
   return m;
 }
 
-void expect_identical(const PlanResult& a, const PlanResult& b) {
+// The same route, bit for bit: every executor, level, worker count and lookahead.
+void expect_same_route(const PlanResult& a, const PlanResult& b) {
   ASSERT_EQ(a.status, b.status);
   ASSERT_EQ(a.legs.size(), b.legs.size());
   EXPECT_EQ(a.arrival_time, b.arrival_time);  // bit-identical, not merely close
@@ -50,20 +52,46 @@ void expect_identical(const PlanResult& a, const PlanResult& b) {
     EXPECT_EQ(a.legs[i].profile, b.legs[i].profile) << "leg " << i;
   }
   EXPECT_EQ(a.stats.nodes_expanded, b.stats.nodes_expanded);
+}
+
+// The same route and the same work: runs with the same lookahead.
+void expect_identical(const PlanResult& a, const PlanResult& b) {
+  expect_same_route(a, b);
+  ASSERT_EQ(a.stats.lookahead, b.stats.lookahead);
+  EXPECT_EQ(a.stats.lookahead_hits, b.stats.lookahead_hits);
   EXPECT_EQ(a.stats.edges_evaluated, b.stats.edges_evaluated);
   EXPECT_EQ(a.stats.profile_evaluations, b.stats.profile_evaluations);
   EXPECT_EQ(a.stats.integration_steps, b.stats.integration_steps);
 }
 
-PlanResult plan_with(const Planner& planner, ExecutorKind kind, ParallelLevel level, int workers) {
+PlanResult plan_with(const Planner& planner, ExecutorKind kind, ParallelLevel level, int workers,
+                     int lookahead = 0) {
   ExecutorConfig config;
   config.kind = kind;
   config.level = level;
   config.workers = workers;
+  config.lookahead = lookahead;
   auto executor = make_local_executor(planner.traverser(), config);
   PlanRequest request;
   request.executor = executor.get();
   return planner.plan(request);
+}
+
+// Checks `r` against serial runs: the route of the plain search, and the work
+// of the serial search with the same lookahead (`serial_by_lookahead` caches them).
+void expect_matches_serial(const Planner& planner, std::map<int, PlanResult>& serial_by_lookahead,
+                           const PlanResult& r) {
+  const auto serial_at = [&](int lookahead) -> const PlanResult& {
+    auto it = serial_by_lookahead.find(lookahead);
+    if (it == serial_by_lookahead.end()) {
+      it = serial_by_lookahead
+               .emplace(lookahead, plan_with(planner, ExecutorKind::serial, ParallelLevel::expansion, 1, lookahead))
+               .first;
+    }
+    return it->second;
+  };
+  expect_same_route(serial_at(1), r);
+  expect_identical(serial_at(r.stats.lookahead), r);
 }
 
 TEST(WorkSplitter, ProfilesLevelDealsOneProfilePerWorkerPerRound) {
@@ -117,16 +145,28 @@ TEST(WorkSplitter, ExpansionChunksCoverEveryTaskOnceLargestFirst) {
 
 TEST(Executors, EveryLevelAndWorkerCountMatchesSerialOnThePaperMission) {
   const Planner planner(paper_mission());
-  const PlanResult serial = planner.plan();
-  ASSERT_EQ(serial.status, SearchStatus::ok);
+  std::map<int, PlanResult> serial;
+  const PlanResult plain = planner.plan();
+  ASSERT_EQ(plain.status, SearchStatus::ok);
+  EXPECT_EQ(plain.stats.lookahead, 1);
+  EXPECT_EQ(plain.stats.lookahead_hits, 0u);
   for (ParallelLevel level : {ParallelLevel::profiles, ParallelLevel::expansion}) {
-    expect_identical(serial, plan_with(planner, ExecutorKind::serial, level, 1));
+    expect_identical(plain, plan_with(planner, ExecutorKind::serial, level, 1));
     for (int workers : {1, 2, 3}) {
-      SCOPED_TRACE(std::string(to_string(level)) + " x " + std::to_string(workers));
-      const PlanResult threads = plan_with(planner, ExecutorKind::threads, level, workers);
-      expect_identical(serial, threads);
-      EXPECT_EQ(threads.stats.executor, "threads");
-      EXPECT_EQ(threads.stats.workers, workers);
+      for (int lookahead : {0, 1, 3}) {
+        SCOPED_TRACE(std::string(to_string(level)) + " x " + std::to_string(workers) + ", lookahead " +
+                     std::to_string(lookahead));
+        const PlanResult threads = plan_with(planner, ExecutorKind::threads, level, workers, lookahead);
+        expect_matches_serial(planner, serial, threads);
+        EXPECT_EQ(threads.stats.executor, "threads");
+        EXPECT_EQ(threads.stats.workers, workers);
+        const int expected_lookahead =
+            lookahead > 0 ? lookahead : (level == ParallelLevel::expansion ? default_parallel_lookahead : 1);
+        EXPECT_EQ(threads.stats.lookahead, expected_lookahead);
+        if (expected_lookahead > 1) {
+          EXPECT_GT(threads.stats.lookahead_hits, 0u);
+        }
+      }
     }
   }
 }
@@ -136,9 +176,10 @@ TEST(Executors, ThreadsMatchSerialOnRandomMissions) {
   SCOPED_TRACE("seed " + std::to_string(test_seed()));
   for (int trial = 0; trial < 8; ++trial) {
     const Planner planner(random_mission(rng));
-    const PlanResult serial = planner.plan();
+    std::map<int, PlanResult> serial;
     for (ParallelLevel level : {ParallelLevel::profiles, ParallelLevel::expansion}) {
-      expect_identical(serial, plan_with(planner, ExecutorKind::threads, level, 1 + trial % 3));
+      const int lookahead = trial % 4 == 3 ? 8 : 0;
+      expect_matches_serial(planner, serial, plan_with(planner, ExecutorKind::threads, level, 1 + trial % 3, lookahead));
     }
   }
 }
@@ -156,11 +197,25 @@ TEST(Executors, ProfilesLevelNeedsCeilPOverWRoundsPerEdge) {
 
 TEST(Executors, ExpansionLevelNeedsOneRoundPerExpandedNode) {
   const Planner planner(paper_mission());
-  const PlanResult r = plan_with(planner, ExecutorKind::threads, ParallelLevel::expansion, 2);
+  const PlanResult r = plan_with(planner, ExecutorKind::threads, ParallelLevel::expansion, 2, 1);
   EXPECT_LE(r.stats.dispatch_rounds, r.stats.nodes_expanded);
   EXPECT_GT(r.stats.dispatch_rounds, r.stats.nodes_expanded / 2);
   EXPECT_LT(r.stats.dispatch_rounds * 10, plan_with(planner, ExecutorKind::threads, ParallelLevel::profiles, 2)
                                                  .stats.dispatch_rounds);
+}
+
+TEST(Executors, LookaheadServesMostExpansionsFromEarlierBatches) {
+  const Planner planner(paper_mission());
+  const PlanResult one = plan_with(planner, ExecutorKind::threads, ParallelLevel::expansion, 2, 1);
+  const PlanResult four = plan_with(planner, ExecutorKind::threads, ParallelLevel::expansion, 2, 4);
+  expect_same_route(one, four);
+  // Every expansion is a hit or a batch of its own (or has no open edge).
+  EXPECT_LE(four.stats.dispatch_rounds + four.stats.lookahead_hits, four.stats.nodes_expanded);
+  EXPECT_GT(four.stats.lookahead_hits, four.stats.nodes_expanded / 2);
+  EXPECT_LT(four.stats.dispatch_rounds * 2, one.stats.dispatch_rounds);
+  // Speculation can only add work, and a wasted edge is costed at most once per batch.
+  EXPECT_GE(four.stats.edges_evaluated, one.stats.edges_evaluated);
+  EXPECT_LT(four.stats.edges_evaluated, 2 * one.stats.edges_evaluated);
 }
 
 TEST(Executors, AFailingWorkerThreadEndsThePlanWithAWorkerError) {
@@ -249,7 +304,6 @@ TEST(ExecutorTorture, ConcurrentSearchesShareOnePlanner) {
   Mission m = paper_mission();
   m.grid.spacing = 0.8;
   const Planner planner(m);
-  const PlanResult serial = planner.plan();
   std::vector<PlanResult> results(6);
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -259,7 +313,8 @@ TEST(ExecutorTorture, ConcurrentSearchesShareOnePlanner) {
     });
   }
   for (auto& t : threads) t.join();
-  for (const auto& r : results) expect_identical(serial, r);
+  std::map<int, PlanResult> by_lookahead;
+  for (const auto& r : results) expect_matches_serial(planner, by_lookahead, r);
 }
 
 }  // namespace

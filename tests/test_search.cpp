@@ -125,11 +125,14 @@ class TestCosts final : public EdgeCostBatch {
       ++edges;
       costs[i] = f.feasible() ? EdgeCost{f.arrive(tasks[i].depart), f.profile}
                               : EdgeCost{f.infeasible_arrive, -1};
+      // Like the traverser: past the cut-off an edge may be reported infeasible.
+      if (honour_cutoff && costs[i].arrive > tasks[i].cutoff) costs[i] = EdgeCost{};
     }
   }
 
   std::uint64_t batches = 0;
   std::uint64_t edges = 0;
+  bool honour_cutoff = false;
 
  private:
   std::map<std::pair<NodeId, NodeId>, EdgeFunction> functions_;
@@ -321,6 +324,44 @@ TEST(SearchBruteForce, AStarWithConsistentBoundsMatchesDijkstraOnRandomGraphs) {
   }
 }
 
+// Lookahead costs the next nodes of the queue early, under the cut-offs of the
+// moment; the route, its times and the expansions must not change.
+TEST(SearchLookahead, SameOutcomeAsThePlainSearchOnRandomGraphs) {
+  const std::uint64_t seed = test_seed() + 2;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937_64 rng(seed);
+  std::uint64_t hits = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    RandomInstance inst = random_instance(rng);
+    inst.costs.honour_cutoff = trial % 2 == 0;
+    const std::vector<double> bounds = static_lower_bounds(inst.graph, inst.costs, inst.goal);
+    for (const bool astar : {false, true}) {
+      const std::span<const double> b = astar ? std::span<const double>(bounds) : std::span<const double>();
+      const SearchOutcome plain =
+          auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart, inst.costs, b);
+      EXPECT_EQ(plain.stats.speculative_hits, 0u);
+      for (const std::size_t lookahead : {2u, 3u, 5u, 16u}) {
+        SCOPED_TRACE("lookahead " + std::to_string(lookahead) + (astar ? ", A*" : ", Dijkstra"));
+        const std::uint64_t batches_before = inst.costs.batches;
+        const SearchOutcome ahead = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                   inst.costs, b, nullptr, lookahead);
+        ASSERT_EQ(ahead.status, plain.status);
+        EXPECT_EQ(ahead.nodes, plain.nodes);
+        EXPECT_EQ(ahead.times, plain.times);  // bit for bit
+        EXPECT_EQ(ahead.profiles, plain.profiles);
+        EXPECT_EQ(ahead.stats.nodes_expanded, plain.stats.nodes_expanded);
+        EXPECT_EQ(ahead.stats.batches, inst.costs.batches - batches_before);
+        EXPECT_LE(ahead.stats.batches + ahead.stats.speculative_hits, ahead.stats.nodes_expanded);
+        EXPECT_GE(ahead.stats.edges_evaluated, plain.stats.edges_evaluated);
+        hits += ahead.stats.speculative_hits;
+        if (ahead.status == SearchStatus::ok) check_outcome(inst.graph, inst.costs, ahead, inst.start, inst.goal, inst.depart);
+      }
+    }
+  }
+  EXPECT_GT(hits, 200u);  // the lookahead was exercised
+}
+
 TEST(SearchBruteForce, HandPickedTimeDependenceMakesTheLongerPathFaster) {
   // 0 -> 1 -> 2 is quick but 1 -> 2 is a ferry that just left; 0 -> 3 -> 2 is
   // slower per edge but catches the next one. A static search would get it wrong.
@@ -423,6 +464,7 @@ TEST(SearchInputs, BadStartGoalOrBoundsThrowInternalErrors) {
   EXPECT_THROW((void)auvplan::time_dependent_search(g, 0, 7, 0.0, c), auvplan::Error);
   const std::vector<double> wrong_size(5, 0.0);
   EXPECT_THROW((void)auvplan::time_dependent_search(g, 0, 1, 0.0, c, wrong_size), auvplan::Error);
+  EXPECT_THROW((void)auvplan::time_dependent_search(g, 0, 1, 0.0, c, {}, nullptr, 0), auvplan::Error);
 }
 
 // ---------------------------------------------------------------------------
@@ -434,7 +476,7 @@ void check_stats(const Planner& planner, const PlanResult& r) {
   EXPECT_GT(r.stats.edges_evaluated, 0u);
   EXPECT_GT(r.stats.integration_steps, 0u);
   EXPECT_EQ(r.stats.profile_evaluations, r.stats.edges_evaluated * planner.profiles().size());
-  // Every RK4 step belongs to some (edge, profile) evaluation, each with >= 1 step
+  // Every integration step belongs to some (edge, profile) evaluation, each with >= 1 step
   // (the infeasible ones stop early).
   EXPECT_GE(r.stats.integration_steps, r.stats.profile_evaluations);
   EXPECT_LE(r.stats.dispatch_rounds, r.stats.nodes_expanded);

@@ -678,6 +678,11 @@ TEST(EdgeTraverser, CutoffNeverChangesReturnedTimes) {
       const Timed above = timed(tr, a, b, t0, p, t0 + T * (1.0 + 1e-12));
       EXPECT_EQ(above.time, T) << "edge " << edge << " profile " << p;
       EXPECT_EQ(above.steps, full[p].steps) << "edge " << edge << " profile " << p;
+      // The boundary is exact, as the search sees the arrival (t0 + T): the
+      // lookahead relies on it to re-apply a smaller cut-off to a result.
+      EXPECT_EQ(timed(tr, a, b, t0, p, t0 + T).time, T) << "edge " << edge << " profile " << p;
+      EXPECT_EQ(timed(tr, a, b, t0, p, std::nextafter(t0 + T, -kInf)).time, kInf)
+          << "edge " << edge << " profile " << p;
       const Timed below = timed(tr, a, b, t0, p, t0 + 0.5 * T);
       EXPECT_EQ(below.time, kInf) << "edge " << edge << " profile " << p;
       EXPECT_GE(below.steps, 1u);

@@ -14,6 +14,11 @@
 //               balanced by cost: one round per expanded node.
 //   missions  - independent searches (a departure-time sweep), one per task.
 //
+// Lookahead (beyond the paper): a batch may also hold the expansions of the
+// next nodes in the search's queue, costed at their current arrival times
+// and used only if those arrivals still hold when the nodes are settled (see
+// time_dependent_search). Fewer, larger batches; the route is unchanged.
+//
 // Every executor, level and worker count returns bit-identical costs: each
 // (edge, profile) travel time is a pure function of its inputs, and the best
 // profile is reduced in profile order on the caller's side.
@@ -60,10 +65,23 @@ struct ExecutorConfig {
   ParallelLevel level = ParallelLevel::expansion;
   int workers = 1;             // worker threads (threads) or worker ranks (mpi; taken from the ranks)
   int threads_per_worker = 1;  // hybrid: threads in each worker rank
+  /// Expansions costed per batch, 1..max_lookahead: the expanded node and the
+  /// next ones in the queue. 0: auto (default_parallel_lookahead for threads,
+  /// mpi and hybrid at the expansion level; 1, exactly the paper's batches,
+  /// otherwise).
+  int lookahead = 0;
   IdlePolicy idle;
   double worker_timeout_s = 300.0;  // a worker silent this long is lost (s), > 0
   FaultInjection fault;
 };
+
+inline constexpr int max_lookahead = 64;
+/// Measured on the paper's mission at spacing 0.1 (docs/parallel.md): 4 cuts
+/// the batches 4x at 0.5 % more edges; 8 wastes 8 %.
+inline constexpr int default_parallel_lookahead = 4;
+
+/// The lookahead `config` asks for, with auto resolved (1..max_lookahead).
+[[nodiscard]] int effective_lookahead(const ExecutorConfig& config) noexcept;
 
 /// An EdgeCostBatch that also reports what it did.
 class EdgeCostExecutor : public EdgeCostBatch {

@@ -58,6 +58,7 @@ struct SearchStats {
   std::uint64_t nodes_expanded = 0;  // nodes settled and expanded
   std::uint64_t edges_evaluated = 0;  // edges costed
   std::uint64_t batches = 0;         // calls to EdgeCostBatch::evaluate
+  std::uint64_t speculative_hits = 0;  // expansions served by a lookahead evaluation
 };
 
 enum class SearchStatus { ok, no_route };
@@ -76,7 +77,8 @@ struct SearchOutcome {
 [[nodiscard]] SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, NodeId goal,
                                                   double depart, EdgeCostBatch& costs,
                                                   std::span<const double> lower_bound_to_goal = {},
-                                                  SearchProgress* progress = nullptr);
+                                                  SearchProgress* progress = nullptr,
+                                                  std::size_t lookahead = 1);
 
 [[nodiscard]] const char* to_string(SearchAlgorithm algorithm) noexcept;
 [[nodiscard]] const char* to_string(SearchStatus status) noexcept;

@@ -150,10 +150,12 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   const TraverseCounters counters_before = executor->counters();
   const std::uint64_t rounds_before = executor->dispatch_rounds();
 
+  const int lookahead = effective_lookahead(executor->config());
   executor->begin_search(*grid);
   const auto t_search = std::chrono::steady_clock::now();
   const SearchOutcome found =
-      time_dependent_search(*grid, grid->start(), grid->goal(), depart, *executor, bounds, request.progress);
+      time_dependent_search(*grid, grid->start(), grid->goal(), depart, *executor, bounds, request.progress,
+                            static_cast<std::size_t>(lookahead));
   const double search_seconds = seconds_since(t_search);
   executor->end_search();
 
@@ -166,6 +168,8 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   result.stats.nodes_expanded = found.stats.nodes_expanded;
   result.stats.edges_evaluated = found.stats.edges_evaluated;
   result.stats.dispatch_rounds = executor->dispatch_rounds() - rounds_before;
+  result.stats.lookahead = lookahead;
+  result.stats.lookahead_hits = found.stats.speculative_hits;
   result.stats.executor = to_string(executor->config().kind);
   result.stats.level = to_string(executor->config().level);
   result.stats.workers = executor->config().kind == ExecutorKind::serial ? 1 : executor->config().workers;

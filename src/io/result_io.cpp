@@ -103,6 +103,8 @@ std::string result_xml(const PlanResult& r) {
   set(stats, "profile_evaluations", r.stats.profile_evaluations);
   set(stats, "integration_steps", r.stats.integration_steps);
   set(stats, "dispatch_rounds", r.stats.dispatch_rounds);
+  set(stats, "lookahead", r.stats.lookahead);
+  set(stats, "lookahead_hits", r.stats.lookahead_hits);
   set(stats, "search_seconds", r.stats.search_seconds);
   set(stats, "total_seconds", r.stats.total_seconds);
 
@@ -248,6 +250,8 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                 {"profile_evaluations", r.stats.profile_evaluations},
                 {"integration_steps", r.stats.integration_steps},
                 {"dispatch_rounds", r.stats.dispatch_rounds},
+                {"lookahead", r.stats.lookahead},
+                {"lookahead_hits", r.stats.lookahead_hits},
                 {"search_seconds", r.stats.search_seconds},
                 {"total_seconds", r.stats.total_seconds}};
   if (cpu_seconds >= 0.0) j["stats"]["cpu_seconds"] = cpu_seconds;

@@ -1,3 +1,4 @@
+#include <algorithm>
 // The serial and the shared-memory (oneTBB) executors.
 #include <atomic>
 #include <string>
@@ -156,6 +157,12 @@ const char* to_string(ParallelLevel level) noexcept {
     case ParallelLevel::missions: return "missions";
   }
   return "?";
+}
+
+int effective_lookahead(const ExecutorConfig& config) noexcept {
+  if (config.lookahead > 0) return std::min(config.lookahead, max_lookahead);
+  const bool parallel = config.kind != ExecutorKind::serial;
+  return parallel && config.level == ParallelLevel::expansion ? default_parallel_lookahead : 1;
 }
 
 ExecutorKind parse_executor_kind(const std::string& text) {

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <deque>
 #include <sstream>
@@ -38,6 +39,12 @@ enum Tag : int {
 
 constexpr int doubles_per_chunk = 8;
 
+// The oversubscribed master's sleep between probes (us). Measured on the
+// paper's mission at spacing 0.1 with 2 workers on 2 cores: 10 us sleeps cost
+// 25 % of the search in wake-ups; 100 to 500 us with 16 bundles in flight
+// are alike and best (docs/parallel.md).
+constexpr long oversubscribed_sleep_us = 200;
+
 double process_cpu_seconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -59,7 +66,15 @@ class MpiMaster final : public MpiExecutor {
     if (config_.workers < 1) {
       throw InputError("--executor mpi: needs at least 2 ranks (a master and a worker); run it under mpirun -np N");
     }
-    in_flight_limit_ = config_.level == ParallelLevel::profiles ? 1 : 2;
+    // The profiles level deals one chunk per worker per round. Otherwise two
+    // bundles in flight hide the master's reply; when the master shares a
+    // core with its workers it sleeps between probes, and a deeper queue
+    // covers that sleep (see receive()).
+    if (config_.level == ParallelLevel::profiles) {
+      in_flight_limit_ = 1;
+    } else {
+      in_flight_limit_ = oversubscribed_ ? 16 : 2;
+    }
     // Short sleeps must be short: the default 50 us timer slack would add that
     // much latency to every wait (Linux; harmless elsewhere).
     prctl(PR_SET_TIMERSLACK, 1000UL, 0UL, 0UL, 0UL);
@@ -137,10 +152,12 @@ class MpiMaster final : public MpiExecutor {
 
   // Waits for a message with `tag` (from `source`, or anyone). With a core of
   // its own the master spins: the least latency. When ranks outnumber cores it
-  // sleeps 10 us between probes after a short spin: a spinning or yielding
-  // process stays runnable and would take a share of a core from the workers
-  // for the whole round. Fails on a worker error or when no message arrives
-  // within the timeout.
+  // sleeps between probes after a short spin, because a spinning or yielding
+  // process stays runnable and takes a share of a core from the workers for
+  // the whole round; each wake-up also preempts a worker, so the sleeps are
+  // long (oversubscribed_sleep_us) and the workers' queues deep enough
+  // (in_flight_limit_) that nobody starves meanwhile. Fails on a worker error
+  // or when no message arrives within the timeout.
   int receive(int tag, int source = MPI_ANY_SOURCE) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.worker_timeout_s);
     std::uint64_t idle_polls = 0;
@@ -168,7 +185,7 @@ class MpiMaster final : public MpiExecutor {
       }
       ++idle_polls;
       if (oversubscribed_ ? idle_polls > 64 : idle_polls > 20000000) {
-        std::this_thread::sleep_for(std::chrono::microseconds(idle_polls < 200000 ? 10 : 1000));
+        std::this_thread::sleep_for(std::chrono::microseconds(idle_polls < 200000 ? oversubscribed_sleep_us : 1000));
       }
       if ((idle_polls & 255u) == 0 && std::chrono::steady_clock::now() > deadline) {
         stopped_ = true;
@@ -189,24 +206,29 @@ class MpiMaster final : public MpiExecutor {
                               std::span<double> times) { run_round(edges, chunks, times); });
   }
 
-  // Self-scheduling: every worker gets up to in_flight_limit_ bundles; each
-  // answer is stored and answered with the next bundle.
+  // Self-scheduling: every worker has up to in_flight_limit_ bundles of
+  // chunks outstanding (largest chunks first), and each answer is met with
+  // the next bundle.
   void run_round(std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
                  std::span<double> times) {
     std::size_t next = 0;
     std::size_t outstanding = 0;
-    pending_.assign(static_cast<std::size_t>(ranks_), {});
+    pending_.resize(static_cast<std::size_t>(ranks_));
     const auto hand_out = [&](int worker) {
       const std::size_t end = std::min(chunks.size(), next + bundle_);
-      message_.clear();
+      Bundle bundle{next, end, MPI_REQUEST_NULL, take_buffer()};
       for (std::size_t i = next; i < end; ++i) {
         const parallel::ProfileChunk& c = chunks[i];
         const parallel::EdgeJob& e = edges[c.edge];
-        message_.insert(message_.end(), {e.from.x, e.from.y, e.to.x, e.to.y, e.depart, static_cast<double>(c.first),
-                                         static_cast<double>(c.count), e.cutoff});
+        bundle.message.insert(bundle.message.end(), {e.from.x, e.from.y, e.to.x, e.to.y, e.depart,
+                                                     static_cast<double>(c.first), static_cast<double>(c.count),
+                                                     e.cutoff});
       }
-      send_doubles(message_, worker, tag_task);
-      pending_[static_cast<std::size_t>(worker)].push_back({next, end});
+      // Non-blocking: a large bundle goes by rendezvous, and a blocking send
+      // would deadlock against a worker that is sending a large result.
+      MPI_Isend(bundle.message.data(), static_cast<int>(bundle.message.size()), MPI_DOUBLE, worker, tag_task,
+                MPI_COMM_WORLD, &bundle.request);
+      pending_[static_cast<std::size_t>(worker)].push_back(std::move(bundle));
       next = end;
       ++outstanding;
     };
@@ -216,8 +238,12 @@ class MpiMaster final : public MpiExecutor {
     while (outstanding > 0) {
       const int worker = receive(tag_result);
       auto& queue = pending_[static_cast<std::size_t>(worker)];
-      const auto [first, end] = queue.front();
+      Bundle done = std::move(queue.front());
       queue.pop_front();
+      MPI_Wait(&done.request, MPI_STATUS_IGNORE);  // the worker has it, so this returns at once
+      const std::size_t first = done.first;
+      const std::size_t end = done.end;
+      spare_buffers_.push_back(std::move(done.message));
       --outstanding;
       std::size_t offset = 0;
       for (std::size_t i = first; i < end; ++i) {
@@ -243,9 +269,24 @@ class MpiMaster final : public MpiExecutor {
   std::uint64_t mission_rounds_ = 0;
   TraverseCounters counters_;
   parallel::BatchSplitter splitter_;
-  std::vector<double> message_;
+  // A bundle of chunks [first, end) in flight to a worker, and its message.
+  struct Bundle {
+    std::size_t first = 0;
+    std::size_t end = 0;
+    MPI_Request request = MPI_REQUEST_NULL;
+    std::vector<double> message;
+  };
+  std::vector<double> take_buffer() {
+    if (spare_buffers_.empty()) return {};
+    std::vector<double> b = std::move(spare_buffers_.back());
+    spare_buffers_.pop_back();
+    b.clear();
+    return b;
+  }
+
   std::vector<double> buffer_;
-  std::vector<std::deque<std::pair<std::size_t, std::size_t>>> pending_;
+  std::vector<std::deque<Bundle>> pending_;
+  std::vector<std::vector<double>> spare_buffers_;
 };
 
 // One worker rank.

@@ -162,8 +162,11 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
         s = last ? length : s + h;
         t = t_next;
         k1 = k7;  // first same as last
-        if (t > cutoff) {
-          feasible = false;  // too late to matter: the time only grows from here
+        if (t0 + (t - t0) > cutoff) {
+          // Too late to matter: the time only grows from here. Compared as the
+          // search will see the arrival (departure + travel time), so a caller
+          // can tell exactly whether a result holds under a smaller cutoff.
+          feasible = false;
           break;
         }
       }
