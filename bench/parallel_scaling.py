@@ -9,7 +9,9 @@ energy; where the machine exposes Intel RAPL (/sys/class/powercap) the package
 energy in joules is recorded too.
 
 Usage: bench/parallel_scaling.py [--max-workers N] [--repeats R] [--spacing S]
-Writes out/bench/parallel.csv, out/bench/idle.csv and out/bench/fig8-11 PNGs.
+Writes out/bench/parallel.csv, idle.csv, lookahead.csv and the fig8-11 PNGs in out/bench.
+The executors run with their default lookahead (4 expansions per batch at the
+expansion level, 1 otherwise); lookahead.csv sweeps it.
 """
 import argparse
 import csv
@@ -130,6 +132,31 @@ def main():
             wr = csv.DictWriter(f, fieldnames=list(idle_rows[0].keys()))
             wr.writeheader()
             wr.writerows(idle_rows)
+    # Lookahead (expansions per batch): fewer synchronisations against
+    # speculative work that may be wasted. 1 is the paper's expansion batch.
+    look_rows = []
+    w = min(2, args.max_workers)
+    for lookahead in (1, 2, 4, 8):
+        runs = [("serial", plan), ("threads", plan + ["--executor", "threads", "--workers", str(w)])]
+        if not args.no_mpi:
+            runs.append(("mpi", mpirun + ["-np", str(w + 1)] + plan + ["--executor", "mpi"]))
+        for name, cmd in runs:
+            wall, data, _ = median_run(cmd + ["--lookahead", str(lookahead)], args.repeats,
+                                       MPI_ENV if name == "mpi" else None)
+            s = data["stats"]
+            look_rows.append({"executor": name, "workers": 1 if name == "serial" else w, "lookahead": lookahead,
+                              "search_seconds": round(s["search_seconds"], 4),
+                              "speedup": round(serial_search / s["search_seconds"], 3),
+                              "dispatch_rounds": s["dispatch_rounds"], "lookahead_hits": s["lookahead_hits"],
+                              "edges_evaluated": s["edges_evaluated"], "arrival_time": repr(data["arrival_time"])})
+            print(f"lookahead {lookahead} {name:8s} search {s['search_seconds']:7.3f} s  "
+                  f"rounds {s['dispatch_rounds']:6d}  edges {s['edges_evaluated']}", flush=True)
+    if len({r["arrival_time"] for r in look_rows} | arrivals) != 1:
+        sys.exit("results differ between lookaheads")
+    with open(out / "lookahead.csv", "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=list(look_rows[0].keys()))
+        wr.writeheader()
+        wr.writerows(look_rows)
     plot(rows, out)
     print(f"wrote {out / 'parallel.csv'} and the figures in {out}")
 

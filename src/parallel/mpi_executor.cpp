@@ -39,10 +39,10 @@ enum Tag : int {
 
 constexpr int doubles_per_chunk = 8;
 
-// The oversubscribed master's sleep between probes (us). Measured on the
-// paper's mission at spacing 0.1 with 2 workers on 2 cores: 10 us sleeps cost
-// 25 % of the search in wake-ups; 100 to 500 us with 16 bundles in flight
-// are alike and best (docs/parallel.md).
+// The oversubscribed master's sleep between probes (us), after a short spin.
+// Measured on the paper's mission at spacing 0.1 with 2 workers on 2 cores
+// (docs/parallel.md): 10 us sleeps cost 25 % of the search in wake-ups;
+// 100 to 500 us with deep queues are alike and best.
 constexpr long oversubscribed_sleep_us = 200;
 
 double process_cpu_seconds() {
@@ -67,13 +67,14 @@ class MpiMaster final : public MpiExecutor {
       throw InputError("--executor mpi: needs at least 2 ranks (a master and a worker); run it under mpirun -np N");
     }
     // The profiles level deals one chunk per worker per round. Otherwise two
-    // bundles in flight hide the master's reply; when the master shares a
-    // core with its workers it sleeps between probes, and a deeper queue
-    // covers that sleep (see receive()).
+    // bundles in flight hide the master's reply. A master that shares cores
+    // with its workers answers late (it sleeps between probes, and it must
+    // wait for a core), so it deals most of a round up front: 32 bundles,
+    // about the round's size at the default lookahead (docs/parallel.md).
     if (config_.level == ParallelLevel::profiles) {
       in_flight_limit_ = 1;
     } else {
-      in_flight_limit_ = oversubscribed_ ? 16 : 2;
+      in_flight_limit_ = oversubscribed_ ? 32 : 2;
     }
     // Short sleeps must be short: the default 50 us timer slack would add that
     // much latency to every wait (Linux; harmless elsewhere).
