@@ -301,11 +301,11 @@ class MpiWorker {
   void serve() {
     for (;;) {
       MPI_Status status;
-      wait_for_message(status);
+      MPI_Message message = wait_for_message(status);
       int count = 0;
       MPI_Get_count(&status, MPI_DOUBLE, &count);
       buffer_.resize(static_cast<std::size_t>(count));
-      MPI_Recv(buffer_.data(), count, MPI_DOUBLE, 0, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Mrecv(buffer_.data(), count, MPI_DOUBLE, &message, MPI_STATUS_IGNORE);
       switch (status.MPI_TAG) {
         case tag_wake: sleeping_ = false; break;
         case tag_sleep: sleeping_ = config_.idle.kind == IdlePolicy::Kind::sleep; break;
@@ -321,16 +321,18 @@ class MpiWorker {
 
  private:
   // Busy: a blocking probe (Open MPI polls inside it). Sleeping: the paper's
-  // non-blocking probe with a sleep between polls.
-  void wait_for_message(MPI_Status& status) {
+  // non-blocking probe with a sleep between polls. Matched probes, so the
+  // receive need not match the message again.
+  MPI_Message wait_for_message(MPI_Status& status) {
+    MPI_Message message = MPI_MESSAGE_NULL;
     if (!sleeping_) {
-      MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-      return;
+      MPI_Mprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &message, &status);
+      return message;
     }
     for (;;) {
       int flag = 0;
-      MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-      if (flag) return;
+      MPI_Improbe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &message, &status);
+      if (flag) return message;
       std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(config_.idle.sleep_ms));
     }
   }
