@@ -74,6 +74,12 @@ struct SearchOutcome {
 /// Runs the search from `start` (leaving at `depart`) to `goal`.
 /// `lower_bound_to_goal` is, per node, a lower bound on the remaining travel time
 /// (time units) for A*; it must be consistent. Pass an empty span for Dijkstra.
+/// `lookahead` (>= 1) is how many expansions one batch holds: the node being
+/// expanded and the next lookahead-1 nodes of the queue, costed at their
+/// current arrivals and used only if those still hold when they are settled.
+/// The outcome does not depend on it, provided a cost depends on its task's
+/// cut-off only by being reported infeasible when its arrival would exceed
+/// it; the number of batches and of edges costed do depend on it.
 [[nodiscard]] SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, NodeId goal,
                                                   double depart, EdgeCostBatch& costs,
                                                   std::span<const double> lower_bound_to_goal = {},
