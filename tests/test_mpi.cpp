@@ -66,6 +66,14 @@ void expect_same_work(const nlohmann::json& expected, const nlohmann::json& actu
   }
 }
 
+// A run that must succeed with the route and the work of `serial`.
+void expect_same_plan(const nlohmann::json& serial, const CliRun& r) {
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  expect_same_route(serial, j);
+  expect_same_work(serial, j);
+}
+
 TEST_F(Mpi, EveryLevelAndRankCountGivesTheSerialRouteBitForBit) {
   const nlohmann::json serial = serial_json();
   const nlohmann::json serial_lookahead = serial_json({"--lookahead", "4"});
@@ -101,16 +109,10 @@ TEST_F(Mpi, ProfilesLevelNeedsCeilPOverWRoundsPerEdge) {
 
 TEST_F(Mpi, HybridAndSleepingWorkersGiveTheSameRoute) {
   const nlohmann::json serial = serial_json({"--lookahead", "2"});
-  const CliRun hybrid =
-      mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "2", "--lookahead", "2"});
-  ASSERT_EQ(hybrid.code, 0) << describe(hybrid);
-  expect_same_route(serial, nlohmann::json::parse(hybrid.out));
-  expect_same_work(serial, nlohmann::json::parse(hybrid.out));
-  const CliRun sleeping =
-      mpirun(3, {"plan", mission, "--json", "--executor", "mpi", "--idle", "sleep:5", "--lookahead", "2"});
-  ASSERT_EQ(sleeping.code, 0) << describe(sleeping);
-  expect_same_route(serial, nlohmann::json::parse(sleeping.out));
-  expect_same_work(serial, nlohmann::json::parse(sleeping.out));
+  expect_same_plan(serial, mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "2",
+                                      "--lookahead", "2"}));
+  expect_same_plan(serial, mpirun(3, {"plan", mission, "--json", "--executor", "mpi", "--idle", "sleep:5",
+                                      "--lookahead", "2"}));
 }
 
 // Regression: bundles and results above Open MPI's eager limit (4 KiB in
@@ -118,11 +120,8 @@ TEST_F(Mpi, HybridAndSleepingWorkersGiveTheSameRoute) {
 // next bundle while the worker was blocked sending its result.
 TEST_F(Mpi, BundlesAboveTheEagerLimitDoNotDeadlock) {
   const nlohmann::json serial = serial_json({"--lookahead", "8"});
-  const CliRun r =
-      mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "100", "--lookahead", "8"});
-  ASSERT_EQ(r.code, 0) << describe(r);
-  expect_same_route(serial, nlohmann::json::parse(r.out));
-  expect_same_work(serial, nlohmann::json::parse(r.out));
+  expect_same_plan(serial, mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "100",
+                                      "--lookahead", "8"}));
 }
 
 TEST_F(Mpi, MissionsLevelSweepMatchesTheThreadsSweep) {

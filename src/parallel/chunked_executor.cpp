@@ -13,7 +13,7 @@ void WorkSplitter::profile_round(std::uint32_t edge, std::uint32_t round, std::u
                                  std::uint32_t workers, std::vector<ProfileChunk>& out) {
   out.clear();
   const std::uint32_t first = round * workers;
-  for (std::uint32_t p = first; p < std::min(profiles, first + workers); ++p) out.push_back({edge, p, 1, 1});
+  for (std::uint32_t p = first; p < std::min(profiles, first + workers); ++p) out.push_back({edge, p, 1});
 }
 
 void WorkSplitter::expansion_chunks(std::span<const int> edge_steps, std::uint32_t profiles, std::uint32_t workers,
@@ -27,15 +27,12 @@ void WorkSplitter::expansion_chunks(std::span<const int> edge_steps, std::uint32
     for (std::uint32_t k = 0; k < pieces; ++k) {
       const std::uint32_t first = profiles * k / pieces;
       const std::uint32_t last = profiles * (k + 1) / pieces;
-      if (last > first) {
-        const std::uint32_t count = last - first;
-        out.push_back({e, first, count, static_cast<std::uint64_t>(std::max(1, edge_steps[e])) * count});
-      }
+      if (last > first) out.push_back({e, first, last - first});
     }
   }
   // Largest first (stable, so the order is reproducible).
   std::stable_sort(out.begin(), out.end(), [&](const ProfileChunk& a, const ProfileChunk& b) {
-    return a.estimated_steps > b.estimated_steps;
+    return static_cast<long>(edge_steps[a.edge]) * a.count > static_cast<long>(edge_steps[b.edge]) * b.count;
   });
 }
 

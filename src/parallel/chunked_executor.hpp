@@ -25,8 +25,6 @@ struct ProfileChunk {
   std::uint32_t edge = 0;
   std::uint32_t first = 0;
   std::uint32_t count = 0;
-  /// Estimated cost: integration steps of the edge x profiles (load balancing only).
-  std::uint64_t estimated_steps = 0;
 };
 
 /// Splits a batch into chunks. `profiles` level: round r of edge e holds

@@ -1,5 +1,5 @@
-#include <algorithm>
 // The serial and the shared-memory (oneTBB) executors.
+#include <algorithm>
 #include <atomic>
 #include <string>
 

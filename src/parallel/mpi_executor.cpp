@@ -242,12 +242,10 @@ class MpiMaster final : public MpiExecutor {
       Bundle done = std::move(queue.front());
       queue.pop_front();
       MPI_Wait(&done.request, MPI_STATUS_IGNORE);  // the worker has it, so this returns at once
-      const std::size_t first = done.first;
-      const std::size_t end = done.end;
       spare_buffers_.push_back(std::move(done.message));
       --outstanding;
       std::size_t offset = 0;
-      for (std::size_t i = first; i < end; ++i) {
+      for (std::size_t i = done.first; i < done.end; ++i) {
         const parallel::ProfileChunk& c = chunks[i];
         const std::size_t base = static_cast<std::size_t>(c.edge) * traverser_.profile_count() + c.first;
         for (std::uint32_t k = 0; k < c.count; ++k) times[base + k] = buffer_[offset++];

@@ -17,10 +17,6 @@ struct QueueEntry {
   }
 };
 
-}  // namespace
-
-namespace {
-
 // Expansions evaluated ahead of time: the out-edges of a node that was near
 // the top of the queue, costed at the arrival it had then. Used only if that
 // arrival is still the node's when it is settled.
