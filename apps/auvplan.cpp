@@ -49,6 +49,7 @@ struct PlanOptions {
   int workers = 0;  // 0: the default for the executor
   int threads_per_worker = 1;
   int lookahead = 0;  // 0: auto
+  std::string lookahead_mode;  // empty: auto
   double worker_timeout_s = 300.0;
   std::string from;                  // replanning: "LON,LAT" (geodetic) or "X,Y"
   std::string at;                    // replanning: ISO UTC (geodetic) or a time (cartesian)
@@ -166,6 +167,7 @@ ExecutorConfig executor_config(const PlanOptions& o) {
   }
   c.threads_per_worker = o.threads_per_worker;
   c.lookahead = o.lookahead;
+  if (!o.lookahead_mode.empty()) c.lookahead_mode = parse_lookahead_mode(o.lookahead_mode);
   if (c.kind == ExecutorKind::hybrid && o.threads_per_worker <= 1) {
     c.threads_per_worker = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   }
@@ -493,6 +495,11 @@ int main(int argc, char** argv) {
                        "Expansions costed per batch: the expanded node and the next ones in the queue "
                        "(0: auto, 4 for parallel executors at the expansion level, else 1)")
       ->check(CLI::Range(0, max_lookahead));
+  plan_cmd->add_option("--lookahead-mode", plan.lookahead_mode,
+                       "batch: a batch per node without costs, waited for whole | window: keep the next nodes "
+                       "submitted, wait only for the settled one (default: window for mpi and hybrid at the "
+                       "expansion level, else batch)")
+      ->check(CLI::IsMember({"batch", "window"}));
   plan_cmd->add_option("--idle", plan.idle, "Idle MPI workers: busy (blocking receive) | sleep:MS (probe, sleep MS ms)");
   plan_cmd->add_option("--depart-window", plan.depart_window,
                        "T0:T1:DT: plan every departure T0, T0+DT, ... <= T1 (time units); keep the least travel time");

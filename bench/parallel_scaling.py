@@ -8,10 +8,17 @@ There is no power meter here, so CPU seconds of all processes stand in for
 energy; where the machine exposes Intel RAPL (/sys/class/powercap) the package
 energy in joules is recorded too.
 
+The hardware's own ceiling is measured too: W copies of the serial search
+run at once, each alone on a core, take longer than one alone wherever cores
+share caches, memory bandwidth or a physical core (W * serial / concurrent is
+the best speedup any executor could reach; ceiling.csv, and the dotted line
+of fig10).
+
 Usage: bench/parallel_scaling.py [--max-workers N] [--repeats R] [--spacing S]
-Writes out/bench/parallel.csv, idle.csv, lookahead.csv and the fig8-11 PNGs in out/bench.
-The executors run with their default lookahead (4 expansions per batch at the
-expansion level, 1 otherwise); lookahead.csv sweeps it.
+Writes out/bench/parallel.csv, ceiling.csv, idle.csv, lookahead.csv and the
+fig8-11 PNGs in out/bench. The executors run with their default lookahead (4
+expansions at the expansion level: batches on threads, a window on MPI; 1
+otherwise); lookahead.csv sweeps it and, on MPI, both modes.
 """
 import argparse
 import csv
@@ -56,6 +63,21 @@ def median_run(cmd, repeats, env=None):
     walls = [r[0] for r in runs]
     mid = sorted(range(repeats), key=lambda i: walls[i])[repeats // 2]
     return runs[mid]
+
+
+def concurrent_serial(cmd, copies, repeats):
+    """Median over repeats of the mean search time of `copies` serial runs at once (s)."""
+    means = []
+    for _ in range(repeats):
+        procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True) for _ in range(copies)]
+        times = []
+        for proc in procs:
+            text, _ = proc.communicate(timeout=900)
+            if proc.returncode != 0:
+                sys.exit(f"failed ({proc.returncode}): {' '.join(cmd)}")
+            times.append(json.loads(text)["stats"]["search_seconds"])
+        means.append(statistics.mean(times))
+    return statistics.median(means)
 
 
 def main():
@@ -106,6 +128,19 @@ def main():
                     mpirun + ["-np", np_] + plan + ["--executor", "mpi", "--level", level], args.repeats, MPI_ENV))
             record("mpi-noop", w, *median_run(mpirun + ["-np", np_, args.binary, "mpi-noop"], args.repeats, MPI_ENV))
 
+    ceiling_rows = []
+    for w in range(1, args.max_workers + 1):
+        concurrent = concurrent_serial(plan, w, args.repeats)
+        ceiling_rows.append({"workers": w, "serial_alone_seconds": rows[0]["search_seconds"],
+                             "concurrent_seconds": round(concurrent, 4),
+                             "ceiling_speedup": round(w * rows[0]["search_seconds"] / concurrent, 3)})
+        print(f"ceiling W={w:2d}: {w} serial searches at once take {concurrent:7.3f} s each "
+              f"-> best possible speedup {ceiling_rows[-1]['ceiling_speedup']:.3f}", flush=True)
+    with open(out / "ceiling.csv", "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=list(ceiling_rows[0].keys()))
+        wr.writeheader()
+        wr.writerows(ceiling_rows)
+
     arrivals = {r["arrival_time"] for r in rows if r["arrival_time"]}
     if len(arrivals) != 1:
         sys.exit(f"results differ between executors: {arrivals}")
@@ -139,12 +174,15 @@ def main():
     for lookahead in (1, 2, 4, 8):
         runs = [("serial", plan), ("threads", plan + ["--executor", "threads", "--workers", str(w)])]
         if not args.no_mpi:
-            runs.append(("mpi", mpirun + ["-np", str(w + 1)] + plan + ["--executor", "mpi"]))
+            for mode in ("window", "batch"):
+                runs.append((f"mpi-{mode}", mpirun + ["-np", str(w + 1)] + plan +
+                             ["--executor", "mpi", "--lookahead-mode", mode]))
         for name, cmd in runs:
             wall, data, _ = median_run(cmd + ["--lookahead", str(lookahead)], args.repeats,
-                                       MPI_ENV if name == "mpi" else None)
+                                       MPI_ENV if name.startswith("mpi") else None)
             s = data["stats"]
             look_rows.append({"executor": name, "workers": 1 if name == "serial" else w, "lookahead": lookahead,
+                              "lookahead_mode": s["lookahead_mode"],
                               "search_seconds": round(s["search_seconds"], 4),
                               "speedup": round(serial_search / s["search_seconds"], 3),
                               "dispatch_rounds": s["dispatch_rounds"], "lookahead_hits": s["lookahead_hits"],
@@ -157,11 +195,11 @@ def main():
         wr = csv.DictWriter(f, fieldnames=list(look_rows[0].keys()))
         wr.writeheader()
         wr.writerows(look_rows)
-    plot(rows, out)
+    plot(rows, ceiling_rows, out)
     print(f"wrote {out / 'parallel.csv'} and the figures in {out}")
 
 
-def plot(rows, out):
+def plot(rows, ceiling_rows, out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -185,6 +223,9 @@ def plot(rows, out):
             if v == "serial":
                 xs, ys = [1, max(r["workers"] for r in rows)], [ys[0], ys[0]]
             ax.plot(xs, ys, style, marker="o", label="S-TVE (serial)" if v == "serial" else v)
+        if key == "speedup":
+            ax.plot([c["workers"] for c in ceiling_rows], [c["ceiling_speedup"] for c in ceiling_rows], ":k",
+                    label="ceiling: W serial searches at once")
         ax.set_xlabel("workers (MPI: ranks - 1)")
         ax.set_ylabel(ylabel)
         ax.set_title(title)

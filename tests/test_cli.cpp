@@ -100,6 +100,25 @@ TEST(CliPlan, LookaheadOptionGivesTheSameRouteAndReportsItself) {
   }
 }
 
+TEST(CliPlan, LookaheadModeOptionGivesTheSameRouteAndReportsItself) {
+  const CliRun batch = run_cli({"plan", example, "--json", "--lookahead", "4"});
+  const CliRun window = run_cli({"plan", example, "--json", "--lookahead", "4", "--lookahead-mode", "window"});
+  ASSERT_EQ(batch.code, 0) << describe(batch);
+  ASSERT_EQ(window.code, 0) << describe(window);
+  const nlohmann::json a = nlohmann::json::parse(batch.out);
+  const nlohmann::json b = nlohmann::json::parse(window.out);
+  EXPECT_EQ(a.at("stats").at("lookahead_mode"), "batch");  // auto: batch for the serial executor
+  EXPECT_EQ(b.at("stats").at("lookahead_mode"), "window");
+  EXPECT_EQ(a.at("legs"), b.at("legs"));
+  EXPECT_EQ(a.at("arrival_time"), b.at("arrival_time"));
+  // A window batch holds one expansion: more batches than the batch mode's.
+  EXPECT_GT(b.at("stats").at("dispatch_rounds"), a.at("stats").at("dispatch_rounds"));
+
+  const CliRun bad = run_cli({"plan", example, "--lookahead-mode", "pipeline"});
+  EXPECT_EQ(bad.code, 2) << describe(bad);
+  EXPECT_TRUE(contains(bad.err, "--lookahead-mode")) << bad.err;
+}
+
 TEST(CliPlan, NoRouteExitsThreeWithStatusNoRoute) {
   const TempDir dir;
   const std::string out = dir.file("route.xml");

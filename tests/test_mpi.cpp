@@ -58,9 +58,10 @@ void expect_same_route(const nlohmann::json& expected, const nlohmann::json& act
   EXPECT_EQ(actual.at("stats").at("nodes_expanded"), expected.at("stats").at("nodes_expanded"));
 }
 
-// The work done depends on the lookahead alone, not on who did it.
+// The work done depends on the lookahead and its mode alone, not on who did it
+// or when their answers came.
 void expect_same_work(const nlohmann::json& expected, const nlohmann::json& actual) {
-  for (const char* key : {"lookahead", "lookahead_hits", "edges_evaluated", "profile_evaluations",
+  for (const char* key : {"lookahead", "lookahead_mode", "lookahead_hits", "edges_evaluated", "profile_evaluations",
                           "integration_steps"}) {
     EXPECT_EQ(actual.at("stats").at(key), expected.at("stats").at(key)) << key;
   }
@@ -76,8 +77,8 @@ void expect_same_plan(const nlohmann::json& serial, const CliRun& r) {
 
 TEST_F(Mpi, EveryLevelAndRankCountGivesTheSerialRouteBitForBit) {
   const nlohmann::json serial = serial_json();
-  const nlohmann::json serial_lookahead = serial_json({"--lookahead", "4"});
-  expect_same_route(serial, serial_lookahead);
+  const nlohmann::json serial_window = serial_json({"--lookahead", "4", "--lookahead-mode", "window"});
+  expect_same_route(serial, serial_window);
   for (const char* level : {"profiles", "expansion"}) {
     for (int ranks : {2, 3, 4}) {
       SCOPED_TRACE(std::string(level) + " on " + std::to_string(ranks) + " ranks");
@@ -85,8 +86,9 @@ TEST_F(Mpi, EveryLevelAndRankCountGivesTheSerialRouteBitForBit) {
       ASSERT_EQ(r.code, 0) << describe(r);
       const nlohmann::json j = nlohmann::json::parse(r.out);
       expect_same_route(serial, j);
-      // Auto lookahead: 4 at the expansion level, 1 (the paper's) at the profiles level.
-      expect_same_work(std::string(level) == "expansion" ? serial_lookahead : serial, j);
+      // Auto lookahead: a window of 4 at the expansion level, 1 (the paper's
+      // batches) at the profiles level.
+      expect_same_work(std::string(level) == "expansion" ? serial_window : serial, j);
       EXPECT_EQ(j.at("stats").at("executor"), "mpi");
       EXPECT_EQ(j.at("stats").at("level"), level);
       EXPECT_EQ(j.at("stats").at("workers"), ranks - 1);
@@ -107,8 +109,18 @@ TEST_F(Mpi, ProfilesLevelNeedsCeilPOverWRoundsPerEdge) {
   }
 }
 
+TEST_F(Mpi, BatchLookaheadGivesTheSerialBatchWork) {
+  const nlohmann::json serial = serial_json({"--lookahead", "4"});
+  EXPECT_EQ(serial.at("stats").at("lookahead_mode"), "batch");
+  for (int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    expect_same_plan(serial, mpirun(ranks, {"plan", mission, "--json", "--executor", "mpi", "--lookahead", "4",
+                                            "--lookahead-mode", "batch"}));
+  }
+}
+
 TEST_F(Mpi, HybridAndSleepingWorkersGiveTheSameRoute) {
-  const nlohmann::json serial = serial_json({"--lookahead", "2"});
+  const nlohmann::json serial = serial_json({"--lookahead", "2", "--lookahead-mode", "window"});
   expect_same_plan(serial, mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "2",
                                       "--lookahead", "2"}));
   expect_same_plan(serial, mpirun(3, {"plan", mission, "--json", "--executor", "mpi", "--idle", "sleep:5",
@@ -119,9 +131,12 @@ TEST_F(Mpi, HybridAndSleepingWorkersGiveTheSameRoute) {
 // shared memory) used to deadlock, the master blocked sending a worker its
 // next bundle while the worker was blocked sending its result.
 TEST_F(Mpi, BundlesAboveTheEagerLimitDoNotDeadlock) {
-  const nlohmann::json serial = serial_json({"--lookahead", "8"});
-  expect_same_plan(serial, mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "100",
-                                      "--lookahead", "8"}));
+  for (const char* mode : {"batch", "window"}) {
+    SCOPED_TRACE(mode);
+    const nlohmann::json serial = serial_json({"--lookahead", "8", "--lookahead-mode", mode});
+    expect_same_plan(serial, mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "100",
+                                        "--lookahead", "8", "--lookahead-mode", mode}));
+  }
 }
 
 TEST_F(Mpi, MissionsLevelSweepMatchesTheThreadsSweep) {

@@ -58,6 +58,7 @@ void expect_same_route(const PlanResult& a, const PlanResult& b) {
 void expect_identical(const PlanResult& a, const PlanResult& b) {
   expect_same_route(a, b);
   ASSERT_EQ(a.stats.lookahead, b.stats.lookahead);
+  ASSERT_EQ(a.stats.lookahead_mode, b.stats.lookahead_mode);
   EXPECT_EQ(a.stats.lookahead_hits, b.stats.lookahead_hits);
   EXPECT_EQ(a.stats.edges_evaluated, b.stats.edges_evaluated);
   EXPECT_EQ(a.stats.profile_evaluations, b.stats.profile_evaluations);
@@ -182,6 +183,35 @@ TEST(Executors, ThreadsMatchSerialOnRandomMissions) {
       expect_matches_serial(planner, serial, plan_with(planner, ExecutorKind::threads, level, 1 + trial % 3, lookahead));
     }
   }
+}
+
+// The window mode on a synchronous executor: the same route, and the same
+// work on threads as serial; auto picks the batch for local executors.
+TEST(Executors, WindowLookaheadMatchesSerialOnThreads) {
+  const Planner planner(paper_mission());
+  const PlanResult plain = planner.plan();
+  const auto window = [&](ExecutorKind kind, int workers, int lookahead) {
+    ExecutorConfig config;
+    config.kind = kind;
+    config.workers = workers;
+    config.lookahead = lookahead;
+    config.lookahead_mode = LookaheadMode::window;
+    auto executor = make_local_executor(planner.traverser(), config);
+    PlanRequest request;
+    request.executor = executor.get();
+    return planner.plan(request);
+  };
+  for (int lookahead : {1, 4, 8}) {
+    SCOPED_TRACE("lookahead " + std::to_string(lookahead));
+    const PlanResult serial = window(ExecutorKind::serial, 1, lookahead);
+    EXPECT_EQ(serial.stats.lookahead_mode, "window");
+    expect_same_route(plain, serial);
+    for (int workers : {2, 3}) expect_identical(serial, window(ExecutorKind::threads, workers, lookahead));
+    if (lookahead > 1) {
+      EXPECT_GT(serial.stats.lookahead_hits, 0u);
+    }
+  }
+  EXPECT_EQ(plan_with(planner, ExecutorKind::threads, ParallelLevel::expansion, 2).stats.lookahead_mode, "batch");
 }
 
 TEST(Executors, ProfilesLevelNeedsCeilPOverWRoundsPerEdge) {

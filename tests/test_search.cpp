@@ -362,6 +362,110 @@ TEST(SearchLookahead, SameOutcomeAsThePlainSearchOnRandomGraphs) {
   EXPECT_GT(hits, 200u);  // the lookahead was exercised
 }
 
+// An asynchronous EdgeCostBatch: submitted batches are costed only when the
+// search waits for them or, at random, when it asks whether they are ready,
+// in an order of the random generator's choosing. Until then their costs hold
+// poison, so a search that read them early would go wrong.
+class DelayedCosts final : public EdgeCostBatch {
+ public:
+  DelayedCosts(TestCosts& inner, std::uint64_t seed) : inner_(inner), rng_(seed) {}
+  void evaluate(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) override { inner_.evaluate(tasks, costs); }
+  Ticket submit(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) override {
+    EXPECT_EQ(tasks.size(), costs.size());
+    std::fill(costs.begin(), costs.end(), EdgeCost{-1.0, 12345});
+    pending_.emplace(next_, Pending{std::vector<EdgeTask>(tasks.begin(), tasks.end()), costs});
+    return next_++;
+  }
+  void wait(Ticket ticket) override {
+    if (pending_.count(ticket) != 0 && pending_.size() > 1 && rng_() % 2 == 0) complete(random_pending());
+    if (pending_.count(ticket) != 0) complete(ticket);
+  }
+  bool ready(Ticket ticket) override {
+    if (!pending_.empty() && rng_() % 3 == 0) complete(random_pending());
+    return pending_.count(ticket) == 0;
+  }
+  [[nodiscard]] std::size_t pending() const { return pending_.size(); }
+
+ private:
+  struct Pending {
+    std::vector<EdgeTask> tasks;
+    std::span<EdgeCost> costs;
+  };
+  Ticket random_pending() {
+    auto it = pending_.begin();
+    std::advance(it, static_cast<std::ptrdiff_t>(rng_() % pending_.size()));
+    return it->first;
+  }
+  void complete(Ticket ticket) {
+    const Pending& p = pending_.at(ticket);
+    inner_.evaluate(p.tasks, p.costs);
+    pending_.erase(ticket);
+  }
+
+  TestCosts& inner_;
+  std::mt19937_64 rng_;
+  std::map<Ticket, Pending> pending_;
+  Ticket next_ = 1;
+};
+
+TEST(SearchLookahead, WindowModeSameOutcomeAndSameWorkHoweverBatchesComplete) {
+  const std::uint64_t seed = test_seed() + 3;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937_64 rng(seed);
+  std::uint64_t hits = 0;
+  std::uint64_t wasted = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    RandomInstance inst = random_instance(rng);
+    inst.costs.honour_cutoff = trial % 2 == 0;
+    const std::vector<double> bounds = static_lower_bounds(inst.graph, inst.costs, inst.goal);
+    for (const bool astar : {false, true}) {
+      const std::span<const double> b = astar ? std::span<const double>(bounds) : std::span<const double>();
+      const SearchOutcome plain =
+          auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart, inst.costs, b);
+      for (const std::size_t lookahead : {1u, 2u, 4u, 16u}) {
+        SCOPED_TRACE("lookahead " + std::to_string(lookahead) + (astar ? ", A*" : ", Dijkstra"));
+        // Synchronous: submit costs at once.
+        const std::uint64_t edges_before = inst.costs.edges;
+        const SearchOutcome sync = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                  inst.costs, b, nullptr, lookahead,
+                                                                  auvplan::LookaheadMode::window);
+        EXPECT_EQ(sync.stats.edges_evaluated, inst.costs.edges - edges_before);
+        // Asynchronous, completing in a random order.
+        DelayedCosts delayed(inst.costs, rng());
+        const SearchOutcome async = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                   delayed, b, nullptr, lookahead,
+                                                                   auvplan::LookaheadMode::window);
+        EXPECT_EQ(delayed.pending(), 0u);  // nothing left writing into the search's memory
+        for (const SearchOutcome* out : {&sync, &async}) {
+          ASSERT_EQ(out->status, plain.status);
+          EXPECT_EQ(out->nodes, plain.nodes);
+          EXPECT_EQ(out->times, plain.times);  // bit for bit
+          EXPECT_EQ(out->profiles, plain.profiles);
+          EXPECT_EQ(out->stats.nodes_expanded, plain.stats.nodes_expanded);
+          EXPECT_GE(out->stats.edges_evaluated, plain.stats.edges_evaluated);
+          EXPECT_LE(out->stats.speculative_hits, out->stats.nodes_expanded);
+        }
+        // The work is the search's decision, not the executor's timing.
+        EXPECT_EQ(async.stats.edges_evaluated, sync.stats.edges_evaluated);
+        EXPECT_EQ(async.stats.batches, sync.stats.batches);
+        EXPECT_EQ(async.stats.speculative_hits, sync.stats.speculative_hits);
+        if (lookahead == 1) {
+          EXPECT_EQ(sync.stats.speculative_hits, 0u);
+          EXPECT_EQ(sync.stats.edges_evaluated, plain.stats.edges_evaluated);
+        }
+        hits += sync.stats.speculative_hits;
+        wasted += sync.stats.edges_evaluated - plain.stats.edges_evaluated;
+        if (async.status == SearchStatus::ok) {
+          check_outcome(inst.graph, inst.costs, async, inst.start, inst.goal, inst.depart);
+        }
+      }
+    }
+  }
+  EXPECT_GT(hits, 200u);   // the window was exercised
+  EXPECT_GT(wasted, 0u);   // and some of its guesses went stale
+}
+
 TEST(SearchBruteForce, HandPickedTimeDependenceMakesTheLongerPathFaster) {
   // 0 -> 1 -> 2 is quick but 1 -> 2 is a ferry that just left; 0 -> 3 -> 2 is
   // slower per edge but catches the next one. A static search would get it wrong.

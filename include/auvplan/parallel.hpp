@@ -70,6 +70,11 @@ struct ExecutorConfig {
   /// mpi and hybrid at the expansion level; 1, exactly the paper's batches,
   /// otherwise).
   int lookahead = 0;
+  /// How the lookahead hands work out (search.hpp). Unset: auto, the window
+  /// for mpi and hybrid at the expansion level (their master answers late, so
+  /// a barrier per batch idles the workers), the batch otherwise (threads
+  /// want few, large batches).
+  std::optional<LookaheadMode> lookahead_mode;
   IdlePolicy idle;
   double worker_timeout_s = 300.0;  // a worker silent this long is lost (s), > 0
   FaultInjection fault;
@@ -82,6 +87,8 @@ inline constexpr int default_parallel_lookahead = 4;
 
 /// The lookahead `config` asks for, with auto resolved (1..max_lookahead).
 [[nodiscard]] int effective_lookahead(const ExecutorConfig& config) noexcept;
+/// The lookahead mode `config` asks for, with auto resolved.
+[[nodiscard]] LookaheadMode effective_lookahead_mode(const ExecutorConfig& config) noexcept;
 
 /// An EdgeCostBatch that also reports what it did.
 class EdgeCostExecutor : public EdgeCostBatch {
@@ -104,6 +111,7 @@ class EdgeCostExecutor : public EdgeCostBatch {
 /// Parsers for the command line; throw InputError naming the option and value.
 [[nodiscard]] ExecutorKind parse_executor_kind(const std::string& text);
 [[nodiscard]] ParallelLevel parse_parallel_level(const std::string& text);
+[[nodiscard]] LookaheadMode parse_lookahead_mode(const std::string& text);  // "batch" | "window"
 [[nodiscard]] IdlePolicy parse_idle_policy(const std::string& text);  // "busy" | "sleep:MS"
 [[nodiscard]] FaultInjection parse_fault_injection(const std::string& text);  // "throw:N" | "hang:N" | "exit:N"
 

@@ -34,6 +34,7 @@ struct PlanStats {
   std::uint64_t integration_steps = 0;
   std::uint64_t dispatch_rounds = 0;  // batches of work handed out
   int lookahead = 1;                  // expansions costed per batch (parallel.hpp)
+  std::string lookahead_mode = "batch";  // "batch" | "window" (search.hpp)
   std::uint64_t lookahead_hits = 0;   // expansions whose costs came from an earlier batch
   std::uint64_t grid_nodes = 0;
   std::uint64_t nodes_dropped = 0;  // grid vertices on land, outside the data or outside the lon/lat region

@@ -39,10 +39,35 @@ struct EdgeCost {
 /// decide how the (edge x profile) work is spread (serially, on threads, over MPI).
 class EdgeCostBatch {
  public:
+  using Ticket = std::uint64_t;
   virtual ~EdgeCostBatch() = default;
   /// Fills costs[i] for tasks[i]. Must be deterministic: the same tasks give
   /// bit-identical costs however the work is spread.
   virtual void evaluate(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) = 0;
+  /// Asynchronous use (the window lookahead): hands the batch out and may
+  /// return before it is costed. `tasks` is copied; `costs` must stay valid
+  /// until wait(ticket) has returned or ready(ticket) has said true. The
+  /// default costs the batch at once.
+  virtual Ticket submit(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) {
+    evaluate(tasks, costs);
+    return 0;
+  }
+  /// Blocks until the batch of `ticket` is costed.
+  virtual void wait(Ticket /*ticket*/) {}
+  /// Whether the batch of `ticket` is costed; does not block.
+  [[nodiscard]] virtual bool ready(Ticket /*ticket*/) { return true; }
+};
+
+/// How the lookahead hands out the expansions of the nodes next in the queue.
+enum class LookaheadMode {
+  /// A node without costs is costed together with the next lookahead-1 nodes
+  /// of the queue, in one batch that is waited for as a whole.
+  batch,
+  /// Every settled node keeps the next lookahead-1 nodes of the queue
+  /// submitted (EdgeCostBatch::submit), one batch per node, and the search
+  /// waits only for the node it settles: work flows without a barrier per
+  /// batch when the executor is asynchronous.
+  window,
 };
 
 /// Told how far a search has got, from the search's own thread.
@@ -79,14 +104,17 @@ struct SearchOutcome {
 /// current arrivals and used only if those still hold when they are settled.
 /// The outcome does not depend on it, provided a cost depends on its task's
 /// cut-off only by being reported infeasible when its arrival would exceed
-/// it; the number of batches and of edges costed do depend on it.
+/// it; the number of batches and of edges costed depend on it and on `mode`
+/// (never on the timing of an asynchronous executor).
 [[nodiscard]] SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, NodeId goal,
                                                   double depart, EdgeCostBatch& costs,
                                                   std::span<const double> lower_bound_to_goal = {},
                                                   SearchProgress* progress = nullptr,
-                                                  std::size_t lookahead = 1);
+                                                  std::size_t lookahead = 1,
+                                                  LookaheadMode mode = LookaheadMode::batch);
 
 [[nodiscard]] const char* to_string(SearchAlgorithm algorithm) noexcept;
 [[nodiscard]] const char* to_string(SearchStatus status) noexcept;
+[[nodiscard]] const char* to_string(LookaheadMode mode) noexcept;
 
 }  // namespace auvplan

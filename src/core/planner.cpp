@@ -151,11 +151,12 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   const std::uint64_t rounds_before = executor->dispatch_rounds();
 
   const int lookahead = effective_lookahead(executor->config());
+  const LookaheadMode lookahead_mode = effective_lookahead_mode(executor->config());
   executor->begin_search(*grid);
   const auto t_search = std::chrono::steady_clock::now();
   const SearchOutcome found =
       time_dependent_search(*grid, grid->start(), grid->goal(), depart, *executor, bounds, request.progress,
-                            static_cast<std::size_t>(lookahead));
+                            static_cast<std::size_t>(lookahead), lookahead_mode);
   const double search_seconds = seconds_since(t_search);
   executor->end_search();
 
@@ -169,6 +170,7 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   result.stats.edges_evaluated = found.stats.edges_evaluated;
   result.stats.dispatch_rounds = executor->dispatch_rounds() - rounds_before;
   result.stats.lookahead = lookahead;
+  result.stats.lookahead_mode = to_string(lookahead_mode);
   result.stats.lookahead_hits = found.stats.speculative_hits;
   result.stats.executor = to_string(executor->config().kind);
   result.stats.level = to_string(executor->config().level);

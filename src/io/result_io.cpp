@@ -104,6 +104,7 @@ std::string result_xml(const PlanResult& r) {
   set(stats, "integration_steps", r.stats.integration_steps);
   set(stats, "dispatch_rounds", r.stats.dispatch_rounds);
   set(stats, "lookahead", r.stats.lookahead);
+  set(stats, "lookahead_mode", r.stats.lookahead_mode);
   set(stats, "lookahead_hits", r.stats.lookahead_hits);
   set(stats, "search_seconds", r.stats.search_seconds);
   set(stats, "total_seconds", r.stats.total_seconds);
@@ -251,6 +252,7 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                 {"integration_steps", r.stats.integration_steps},
                 {"dispatch_rounds", r.stats.dispatch_rounds},
                 {"lookahead", r.stats.lookahead},
+                {"lookahead_mode", r.stats.lookahead_mode},
                 {"lookahead_hits", r.stats.lookahead_hits},
                 {"search_seconds", r.stats.search_seconds},
                 {"total_seconds", r.stats.total_seconds}};

@@ -36,21 +36,22 @@ void WorkSplitter::expansion_chunks(std::span<const int> edge_steps, std::uint32
   });
 }
 
-void BatchSplitter::prepare(const Grid& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks) {
-  edges_.clear();
-  steps_.clear();
+void SplitBatch::prepare(const Grid& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks) {
+  edges.clear();
+  steps.clear();
+  chunks.clear();
   for (const EdgeTask& t : tasks) {
     const EdgeJob job{grid.position(t.from), grid.position(t.to), t.depart, t.cutoff};
-    edges_.push_back(job);
-    steps_.push_back(traverser.steps_for_length(norm(job.to - job.from)));
+    edges.push_back(job);
+    steps.push_back(traverser.steps_for_length(norm(job.to - job.from)));
   }
-  times_.assign(tasks.size() * traverser.profile_count(), infeasible_time);
+  times.assign(tasks.size() * traverser.profile_count(), infeasible_time);
 }
 
-void BatchSplitter::reduce(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs, std::uint32_t profiles) const {
-  for (std::size_t e = 0; e < tasks.size(); ++e) {
-    const BestProfile best = best_of(std::span<const double>(times_).subspan(e * profiles, profiles));
-    costs[e] = {tasks[e].depart + best.travel_time, best.profile};
+void SplitBatch::reduce(std::span<EdgeCost> costs, std::uint32_t profiles) const {
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const BestProfile best = best_of(std::span<const double>(times).subspan(e * profiles, profiles));
+    costs[e] = {edges[e].depart + best.travel_time, best.profile};
   }
 }
 

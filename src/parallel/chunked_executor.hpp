@@ -43,6 +43,20 @@ class WorkSplitter {
                                std::vector<ProfileChunk>& out);
 };
 
+/// One batch laid out for the workers: its edges, their estimated steps, its
+/// chunks and the travel time of every (edge, profile).
+struct SplitBatch {
+  std::vector<EdgeJob> edges;
+  std::vector<int> steps;
+  std::vector<ProfileChunk> chunks;
+  std::vector<double> times;  // times[e * P + p]
+
+  /// Lays out `tasks` (chunks are left to the caller).
+  void prepare(const Grid& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks);
+  /// The best profile of every edge, in profile order.
+  void reduce(std::span<EdgeCost> costs, std::uint32_t profiles) const;
+};
+
 /// Turns batches into rounds of chunks and reduces the travel times to the
 /// best profile per edge. Executors own one and say how to run a round.
 class BatchSplitter {
@@ -56,35 +70,30 @@ class BatchSplitter {
                 std::uint32_t expansion_parallelism, std::span<const EdgeTask> tasks, std::span<EdgeCost> costs,
                 RunRound&& run_round) {
     const auto profiles = static_cast<std::uint32_t>(traverser.profile_count());
-    prepare(grid, traverser, tasks);
+    batch_.prepare(grid, traverser, tasks);
+    const auto edges = std::span<const EdgeJob>(batch_.edges);
     if (level == ParallelLevel::profiles) {
       const std::uint32_t rounds = WorkSplitter::rounds_per_edge(profiles, workers);
-      for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      for (std::uint32_t e = 0; e < edges.size(); ++e) {
         for (std::uint32_t r = 0; r < rounds; ++r) {
-          WorkSplitter::profile_round(e, r, profiles, workers, chunks_);
-          run_round(std::span<const EdgeJob>(edges_), std::span<const ProfileChunk>(chunks_), std::span<double>(times_));
+          WorkSplitter::profile_round(e, r, profiles, workers, batch_.chunks);
+          run_round(edges, std::span<const ProfileChunk>(batch_.chunks), std::span<double>(batch_.times));
           ++rounds_;
         }
       }
     } else {
-      WorkSplitter::expansion_chunks(steps_, profiles, expansion_parallelism, chunks_);
-      run_round(std::span<const EdgeJob>(edges_), std::span<const ProfileChunk>(chunks_), std::span<double>(times_));
+      WorkSplitter::expansion_chunks(batch_.steps, profiles, expansion_parallelism, batch_.chunks);
+      run_round(edges, std::span<const ProfileChunk>(batch_.chunks), std::span<double>(batch_.times));
       ++rounds_;
     }
-    reduce(tasks, costs, profiles);
+    batch_.reduce(costs, profiles);
   }
 
   [[nodiscard]] std::uint64_t rounds() const noexcept { return rounds_; }
 
  private:
-  void prepare(const Grid& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks);
-  void reduce(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs, std::uint32_t profiles) const;
-
   std::uint64_t rounds_ = 0;
-  std::vector<EdgeJob> edges_;
-  std::vector<int> steps_;
-  std::vector<ProfileChunk> chunks_;
-  std::vector<double> times_;
+  SplitBatch batch_;
 };
 
 /// Computes one chunk with the traverser (the code every worker runs).

@@ -165,6 +165,18 @@ int effective_lookahead(const ExecutorConfig& config) noexcept {
   return parallel && config.level == ParallelLevel::expansion ? default_parallel_lookahead : 1;
 }
 
+LookaheadMode effective_lookahead_mode(const ExecutorConfig& config) noexcept {
+  if (config.lookahead_mode) return *config.lookahead_mode;
+  const bool distributed = config.kind == ExecutorKind::mpi || config.kind == ExecutorKind::hybrid;
+  return distributed && config.level == ParallelLevel::expansion ? LookaheadMode::window : LookaheadMode::batch;
+}
+
+LookaheadMode parse_lookahead_mode(const std::string& text) {
+  if (text == "batch") return LookaheadMode::batch;
+  if (text == "window") return LookaheadMode::window;
+  throw InputError("--lookahead-mode '" + text + "': must be batch or window");
+}
+
 ExecutorKind parse_executor_kind(const std::string& text) {
   if (text == "serial") return ExecutorKind::serial;
   if (text == "threads") return ExecutorKind::threads;

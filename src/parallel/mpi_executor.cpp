@@ -98,10 +98,42 @@ class MpiMaster final : public MpiExecutor {
   }
 
   void evaluate(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) override {
-    splitter_evaluate(tasks, costs);
+    if (grid_ == nullptr) throw Error(ErrorCode::internal, "executor: begin_search was not called");
+    const auto workers = static_cast<std::uint32_t>(config_.workers);
+    splitter_.evaluate(*grid_, traverser_, config_.level, workers, workers * static_cast<std::uint32_t>(bundle_),
+                       tasks, costs,
+                       [this](std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
+                              std::span<double> times) { wait(enqueue(edges, chunks, times, {}, nullptr)); });
   }
+
+  // The window lookahead's batches: queued and dealt as workers have room;
+  // results are taken in whenever the master waits or polls. The profiles
+  // level stays synchronous (its rounds are the point of it).
+  Ticket submit(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) override {
+    if (config_.level == ParallelLevel::profiles) return EdgeCostExecutor::submit(tasks, costs);
+    if (grid_ == nullptr) throw Error(ErrorCode::internal, "executor: begin_search was not called");
+    std::unique_ptr<parallel::SplitBatch> batch = take_batch();
+    batch->prepare(*grid_, traverser_, tasks);
+    parallel::WorkSplitter::expansion_chunks(batch->steps, static_cast<std::uint32_t>(traverser_.profile_count()),
+                                             static_cast<std::uint32_t>(config_.workers * static_cast<int>(bundle_)),
+                                             batch->chunks);
+    ++submitted_;
+    const auto edges = std::span<const parallel::EdgeJob>(batch->edges);
+    const auto chunks = std::span<const parallel::ProfileChunk>(batch->chunks);
+    const auto times = std::span<double>(batch->times);
+    return enqueue(edges, chunks, times, costs, std::move(batch));
+  }
+  void wait(Ticket ticket) override {
+    while (!done(ticket)) take_result(true);
+  }
+  bool ready(Ticket ticket) override {
+    while (!done(ticket) && take_result(false)) {
+    }
+    return done(ticket);
+  }
+
   TraverseCounters counters() const override { return counters_; }
-  std::uint64_t dispatch_rounds() const override { return splitter_.rounds() + mission_rounds_; }
+  std::uint64_t dispatch_rounds() const override { return splitter_.rounds() + submitted_ + mission_rounds_; }
   const ExecutorConfig& config() const override { return config_; }
   double worker_cpu_seconds() const override { return worker_cpu_; }
 
@@ -159,7 +191,7 @@ class MpiMaster final : public MpiExecutor {
   // long (oversubscribed_sleep_us) and the workers' queues deep enough
   // (in_flight_limit_) that nobody starves meanwhile. Fails on a worker error
   // or when no message arrives within the timeout.
-  int receive(int tag, int source = MPI_ANY_SOURCE) {
+  int receive(int tag, int source = MPI_ANY_SOURCE, bool block = true) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.worker_timeout_s);
     std::uint64_t idle_polls = 0;
     for (;;) {
@@ -184,6 +216,7 @@ class MpiMaster final : public MpiExecutor {
         if (status.MPI_TAG == tag) return status.MPI_SOURCE;
         continue;  // a stale result while stopping: drop it
       }
+      if (!block) return -1;
       ++idle_polls;
       if (oversubscribed_ ? idle_polls > 64 : idle_polls > 20000000) {
         std::this_thread::sleep_for(std::chrono::microseconds(idle_polls < 200000 ? oversubscribed_sleep_us : 1000));
@@ -198,62 +231,139 @@ class MpiMaster final : public MpiExecutor {
     }
   }
 
-  void splitter_evaluate(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) {
-    if (grid_ == nullptr) throw Error(ErrorCode::internal, "executor: begin_search was not called");
-    const auto workers = static_cast<std::uint32_t>(config_.workers);
-    splitter_.evaluate(*grid_, traverser_, config_.level, workers, workers * static_cast<std::uint32_t>(bundle_),
-                       tasks, costs,
-                       [this](std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
-                              std::span<double> times) { run_round(edges, chunks, times); });
+  // A batch of chunks in the master's hands, in ticket order. Its chunks are
+  // dealt as workers have room (in_flight_limit_ bundles each, largest chunks
+  // first), and each answer is met with the next bundle of whatever batch is
+  // next. Submitted batches own their layout and are reduced into `costs`
+  // when complete; a synchronous round's layout belongs to its caller.
+  struct Job {
+    std::unique_ptr<parallel::SplitBatch> own;
+    std::span<const parallel::EdgeJob> edges;
+    std::span<const parallel::ProfileChunk> chunks;
+    std::span<double> times;
+    std::span<EdgeCost> costs;
+    std::size_t next = 0;       // first chunk not dealt yet
+    std::size_t remaining = 0;  // chunks not answered yet
+  };
+  // A bundle of chunks [first, end) of one job, in flight to a worker.
+  struct Bundle {
+    Ticket ticket = 0;
+    std::size_t first = 0;
+    std::size_t end = 0;
+    MPI_Request request = MPI_REQUEST_NULL;
+    std::vector<double> message;
+  };
+
+  [[nodiscard]] bool done(Ticket ticket) const {
+    return ticket < first_ticket_ || jobs_[static_cast<std::size_t>(ticket - first_ticket_)].remaining == 0;
   }
 
-  // Self-scheduling: every worker has up to in_flight_limit_ bundles of
-  // chunks outstanding (largest chunks first), and each answer is met with
-  // the next bundle.
-  void run_round(std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
-                 std::span<double> times) {
-    std::size_t next = 0;
-    std::size_t outstanding = 0;
+  Ticket enqueue(std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
+                 std::span<double> times, std::span<EdgeCost> costs, std::unique_ptr<parallel::SplitBatch> own) {
     pending_.resize(static_cast<std::size_t>(ranks_));
-    const auto hand_out = [&](int worker) {
-      const std::size_t end = std::min(chunks.size(), next + bundle_);
-      Bundle bundle{next, end, MPI_REQUEST_NULL, take_buffer()};
-      for (std::size_t i = next; i < end; ++i) {
-        const parallel::ProfileChunk& c = chunks[i];
-        const parallel::EdgeJob& e = edges[c.edge];
-        bundle.message.insert(bundle.message.end(), {e.from.x, e.from.y, e.to.x, e.to.y, e.depart,
-                                                     static_cast<double>(c.first), static_cast<double>(c.count),
-                                                     e.cutoff});
+    jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, 0, chunks.size()});
+    const Ticket ticket = first_ticket_ + jobs_.size() - 1;
+    if (chunks.empty()) finish(jobs_.back());
+    deal();
+    retire_finished();
+    return ticket;
+  }
+
+  // Hands out chunks while some worker has room, to the one with the fewest
+  // bundles in flight (the lowest rank on ties).
+  void deal() {
+    while (undealt_ < jobs_.size()) {
+      Job& job = jobs_[undealt_];
+      if (job.next == job.chunks.size()) {
+        ++undealt_;
+        continue;
       }
-      // Non-blocking: a large bundle goes by rendezvous, and a blocking send
-      // would deadlock against a worker that is sending a large result.
-      MPI_Isend(bundle.message.data(), static_cast<int>(bundle.message.size()), MPI_DOUBLE, worker, tag_task,
-                MPI_COMM_WORLD, &bundle.request);
-      pending_[static_cast<std::size_t>(worker)].push_back(std::move(bundle));
-      next = end;
-      ++outstanding;
-    };
-    for (int depth = 0; depth < in_flight_limit_; ++depth) {
-      for (int w = 1; w < ranks_ && next < chunks.size(); ++w) hand_out(w);
-    }
-    while (outstanding > 0) {
-      const int worker = receive(tag_result);
-      auto& queue = pending_[static_cast<std::size_t>(worker)];
-      Bundle done = std::move(queue.front());
-      queue.pop_front();
-      MPI_Wait(&done.request, MPI_STATUS_IGNORE);  // the worker has it, so this returns at once
-      spare_buffers_.push_back(std::move(done.message));
-      --outstanding;
-      std::size_t offset = 0;
-      for (std::size_t i = done.first; i < done.end; ++i) {
-        const parallel::ProfileChunk& c = chunks[i];
-        const std::size_t base = static_cast<std::size_t>(c.edge) * traverser_.profile_count() + c.first;
-        for (std::uint32_t k = 0; k < c.count; ++k) times[base + k] = buffer_[offset++];
+      int worker = -1;
+      for (int w = 1; w < ranks_; ++w) {
+        const std::size_t depth = pending_[static_cast<std::size_t>(w)].size();
+        if (depth < static_cast<std::size_t>(in_flight_limit_) &&
+            (worker < 0 || depth < pending_[static_cast<std::size_t>(worker)].size())) {
+          worker = w;
+        }
       }
-      counters_.profile_evaluations += static_cast<std::uint64_t>(buffer_[offset]);
-      counters_.integration_steps += static_cast<std::uint64_t>(buffer_[offset + 1]);
-      if (next < chunks.size()) hand_out(worker);
+      if (worker < 0) return;
+      hand_out(worker, job, first_ticket_ + undealt_);
     }
+  }
+
+  void hand_out(int worker, Job& job, Ticket ticket) {
+    const std::size_t end = std::min(job.chunks.size(), job.next + bundle_);
+    Bundle bundle{ticket, job.next, end, MPI_REQUEST_NULL, take_buffer()};
+    for (std::size_t i = job.next; i < end; ++i) {
+      const parallel::ProfileChunk& c = job.chunks[i];
+      const parallel::EdgeJob& e = job.edges[c.edge];
+      bundle.message.insert(bundle.message.end(), {e.from.x, e.from.y, e.to.x, e.to.y, e.depart,
+                                                   static_cast<double>(c.first), static_cast<double>(c.count),
+                                                   e.cutoff});
+    }
+    // Non-blocking: a large bundle goes by rendezvous, and a blocking send
+    // would deadlock against a worker that is sending a large result.
+    MPI_Isend(bundle.message.data(), static_cast<int>(bundle.message.size()), MPI_DOUBLE, worker, tag_task,
+              MPI_COMM_WORLD, &bundle.request);
+    pending_[static_cast<std::size_t>(worker)].push_back(std::move(bundle));
+    job.next = end;
+  }
+
+  // Takes in one worker's answer (waiting for it if `block`); false if none
+  // was there.
+  bool take_result(bool block) {
+    const int worker = receive(tag_result, MPI_ANY_SOURCE, block);
+    if (worker < 0) return false;
+    auto& queue = pending_[static_cast<std::size_t>(worker)];
+    Bundle answered = std::move(queue.front());
+    queue.pop_front();
+    MPI_Wait(&answered.request, MPI_STATUS_IGNORE);  // the worker has it, so this returns at once
+    spare_buffers_.push_back(std::move(answered.message));
+    Job& job = jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)];
+    std::size_t offset = 0;
+    for (std::size_t i = answered.first; i < answered.end; ++i) {
+      const parallel::ProfileChunk& c = job.chunks[i];
+      const std::size_t base = static_cast<std::size_t>(c.edge) * traverser_.profile_count() + c.first;
+      for (std::uint32_t k = 0; k < c.count; ++k) job.times[base + k] = buffer_[offset++];
+    }
+    counters_.profile_evaluations += static_cast<std::uint64_t>(buffer_[offset]);
+    counters_.integration_steps += static_cast<std::uint64_t>(buffer_[offset + 1]);
+    job.remaining -= answered.end - answered.first;
+    if (job.remaining == 0) finish(job);
+    deal();
+    retire_finished();
+    return true;
+  }
+
+  void finish(Job& job) {
+    if (job.own) {
+      job.own->reduce(job.costs, static_cast<std::uint32_t>(traverser_.profile_count()));
+      spare_batches_.push_back(std::move(job.own));
+    }
+  }
+
+  // Finished jobs leave the front of the queue (tickets below first_ticket_ are done).
+  void retire_finished() {
+    while (!jobs_.empty() && jobs_.front().remaining == 0 && undealt_ > 0) {
+      jobs_.pop_front();
+      ++first_ticket_;
+      --undealt_;
+    }
+  }
+
+  std::unique_ptr<parallel::SplitBatch> take_batch() {
+    if (spare_batches_.empty()) return std::make_unique<parallel::SplitBatch>();
+    std::unique_ptr<parallel::SplitBatch> b = std::move(spare_batches_.back());
+    spare_batches_.pop_back();
+    return b;
+  }
+
+  std::vector<double> take_buffer() {
+    if (spare_buffers_.empty()) return {};
+    std::vector<double> b = std::move(spare_buffers_.back());
+    spare_buffers_.pop_back();
+    b.clear();
+    return b;
   }
 
   const EdgeTraverser& traverser_;
@@ -268,24 +378,14 @@ class MpiMaster final : public MpiExecutor {
   std::uint64_t mission_rounds_ = 0;
   TraverseCounters counters_;
   parallel::BatchSplitter splitter_;
-  // A bundle of chunks [first, end) in flight to a worker, and its message.
-  struct Bundle {
-    std::size_t first = 0;
-    std::size_t end = 0;
-    MPI_Request request = MPI_REQUEST_NULL;
-    std::vector<double> message;
-  };
-  std::vector<double> take_buffer() {
-    if (spare_buffers_.empty()) return {};
-    std::vector<double> b = std::move(spare_buffers_.back());
-    spare_buffers_.pop_back();
-    b.clear();
-    return b;
-  }
-
+  std::uint64_t submitted_ = 0;
+  std::deque<Job> jobs_;
+  Ticket first_ticket_ = 1;  // ticket of jobs_.front(); 0 is always done
+  std::size_t undealt_ = 0;  // jobs_[undealt_] is the first with chunks not dealt yet
   std::vector<double> buffer_;
   std::vector<std::deque<Bundle>> pending_;
   std::vector<std::vector<double>> spare_buffers_;
+  std::vector<std::unique_ptr<parallel::SplitBatch>> spare_batches_;
 };
 
 // One worker rank.
@@ -310,6 +410,7 @@ class MpiWorker {
         case tag_task: guarded([&] { compute_tasks(); }); break;
         case tag_mission: guarded([&] { plan_mission(); }); break;
         case tag_stop:
+          complete_sends();
           send_doubles({process_cpu_seconds()}, 0, tag_stopped);
           return;
         default: break;
@@ -395,7 +496,36 @@ class MpiWorker {
     }
     result_[offsets_[chunks]] = static_cast<double>(counters.profile_evaluations);
     result_[offsets_[chunks] + 1] = static_cast<double>(counters.integration_steps);
-    send_doubles(result_, 0, tag_result);
+    send_result();
+  }
+
+  // Results go out non-blocking: a blocking send of a message that does not
+  // fit the shared-memory fast path waits for the master to make progress,
+  // and a master that shares cores with its workers may be asleep
+  // (docs/parallel.md). The buffers are recycled once their sends complete.
+  void send_result() {
+    Outgoing out{MPI_REQUEST_NULL, std::move(result_)};
+    MPI_Isend(out.data.data(), static_cast<int>(out.data.size()), MPI_DOUBLE, 0, tag_result, MPI_COMM_WORLD,
+              &out.request);
+    outgoing_.push_back(std::move(out));
+    result_ = take_result_buffer();
+  }
+  std::vector<double> take_result_buffer() {
+    while (!outgoing_.empty()) {
+      int flag = 0;
+      MPI_Test(&outgoing_.front().request, &flag, MPI_STATUS_IGNORE);
+      if (!flag) break;
+      spare_results_.push_back(std::move(outgoing_.front().data));
+      outgoing_.pop_front();
+    }
+    if (spare_results_.empty()) return {};
+    std::vector<double> b = std::move(spare_results_.back());
+    spare_results_.pop_back();
+    return b;
+  }
+  void complete_sends() {
+    for (Outgoing& out : outgoing_) MPI_Wait(&out.request, MPI_STATUS_IGNORE);
+    outgoing_.clear();
   }
 
   void plan_mission() {
@@ -418,6 +548,12 @@ class MpiWorker {
   std::vector<double> buffer_;
   std::vector<double> result_;
   std::vector<std::size_t> offsets_;
+  struct Outgoing {
+    MPI_Request request = MPI_REQUEST_NULL;
+    std::vector<double> data;
+  };
+  std::deque<Outgoing> outgoing_;
+  std::vector<std::vector<double>> spare_results_;
 };
 
 }  // namespace

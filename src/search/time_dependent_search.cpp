@@ -24,19 +24,23 @@ struct SpeculativeExpansion {
   double depart = 0.0;
   std::vector<NodeId> heads;
   std::vector<EdgeCost> costs;
+  EdgeCostBatch::Ticket ticket = 0;
+  bool submitted = false;  // window mode: costs arrive through `ticket`
 };
 
 }  // namespace
 
 SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, NodeId goal, double depart,
                                     EdgeCostBatch& costs, std::span<const double> lower_bound_to_goal,
-                                    SearchProgress* progress, std::size_t lookahead) {
+                                    SearchProgress* progress, std::size_t lookahead, LookaheadMode mode) {
   const std::size_t n = graph.node_count();
   if (start >= n || goal >= n) throw Error(ErrorCode::internal, "search: start or goal is not a node");
   if (!lower_bound_to_goal.empty() && lower_bound_to_goal.size() != n) {
     throw Error(ErrorCode::internal, "search: one lower bound per node is needed");
   }
   if (lookahead == 0) throw Error(ErrorCode::internal, "search: lookahead must be at least 1");
+  const bool window = mode == LookaheadMode::window;
+  const bool speculate = lookahead > 1 || window;
   const auto bound = [&](NodeId v) { return lower_bound_to_goal.empty() ? 0.0 : lower_bound_to_goal[v]; };
 
   std::vector<double> arrival(n, infeasible_time);
@@ -62,12 +66,14 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
   // need not be known beyond it. It only decreases as the search goes on.
   const auto cutoff_for = [&](NodeId v) { return std::min(arrival[v], arrival[goal] - bound(v)); };
 
+  SearchOutcome outcome;
   std::vector<NodeId> heads(graph.max_out_degree());
   std::vector<EdgeTask> tasks;
   std::vector<EdgeCost> results;
-  std::vector<std::int32_t> speculation_of(lookahead > 1 ? n : 0, -1);
+  std::vector<std::int32_t> speculation_of(speculate ? n : 0, -1);
   std::vector<SpeculativeExpansion> speculations;
   std::vector<std::int32_t> free_slots;
+  std::vector<std::int32_t> stale_slots;  // window mode: superseded, perhaps still being costed
   std::vector<QueueEntry> peeked;
   std::vector<std::pair<std::int32_t, std::size_t>> batch_slots;  // (slot, first task) of this batch
 
@@ -91,8 +97,78 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
       push({c.arrive + bound(v), v});
     }
   };
+  const auto has_current_speculation = [&](NodeId w) {
+    const std::int32_t slot = speculation_of[w];
+    return slot >= 0 && speculations[static_cast<std::size_t>(slot)].depart == arrival[w];
+  };
+  const auto take_slot = [&] {
+    // A superseded window batch may still be in flight: its slot is reused
+    // only once the executor is done writing into it.
+    for (std::size_t i = 0; i < stale_slots.size();) {
+      const SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(stale_slots[i])];
+      if (!spec.submitted || costs.ready(spec.ticket)) {
+        free_slots.push_back(stale_slots[i]);
+        stale_slots[i] = stale_slots.back();
+        stale_slots.pop_back();
+      } else {
+        ++i;
+      }
+    }
+    if (free_slots.empty()) {
+      free_slots.push_back(static_cast<std::int32_t>(speculations.size()));
+      speculations.emplace_back();
+    }
+    const std::int32_t slot = free_slots.back();
+    free_slots.pop_back();
+    return slot;
+  };
+  const auto release_slot = [&](NodeId w) {
+    const std::int32_t slot = speculation_of[w];
+    speculation_of[w] = -1;
+    (window ? stale_slots : free_slots).push_back(slot);
+  };
+  // Window mode: w's expansion at its current arrival, one batch of its own.
+  const auto submit_expansion = [&](NodeId w) {
+    if (speculation_of[w] >= 0) release_slot(w);
+    const std::int32_t slot = take_slot();
+    SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(slot)];
+    spec.depart = arrival[w];
+    spec.heads.clear();
+    tasks.clear();
+    add_tasks(w, &spec.heads);
+    spec.costs.resize(tasks.size());
+    spec.submitted = !tasks.empty();
+    if (spec.submitted) {
+      spec.ticket = costs.submit(tasks, spec.costs);
+      ++outcome.stats.batches;
+      outcome.stats.edges_evaluated += tasks.size();
+    }
+    speculation_of[w] = slot;
+  };
+  // The next nodes the search will settle, as far as the queue knows now: up
+  // to lookahead-1 valid entries (the goal excluded) that have no current
+  // speculation, looking at no more than 4*lookahead valid entries.
+  const auto for_next_in_queue = [&](auto&& speculate_on) {
+    peeked.clear();
+    std::size_t looked = 0;
+    std::size_t taken = 0;
+    while (taken + 1 < lookahead && looked < 4 * lookahead && !heap.empty()) {
+      const QueueEntry e = pop();
+      const NodeId w = e.node;
+      if (settled[w] || e.key != arrival[w] + bound(w)) continue;  // would be skipped anyway
+      peeked.push_back(e);
+      ++looked;
+      if (w == goal) continue;
+      if (window ? has_current_speculation(w) : speculation_of[w] >= 0) {
+        if (window) ++taken;  // the window counts nodes, not submissions
+        continue;
+      }
+      speculate_on(w);
+      ++taken;
+    }
+    for (const QueueEntry& e : peeked) push(e);
+  };
 
-  SearchOutcome outcome;
   arrival[start] = depart;
   push({depart + bound(start), start});
   while (!heap.empty()) {
@@ -104,10 +180,27 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     ++outcome.stats.nodes_expanded;
     if (progress && (outcome.stats.nodes_expanded & 63u) == 0) progress->on_progress(outcome.stats.nodes_expanded, n);
 
+    if (window) {
+      // u first, so that it is ahead of the window's work; then the window.
+      if (has_current_speculation(u)) {
+        ++outcome.stats.speculative_hits;
+      } else {
+        submit_expansion(u);
+      }
+      for_next_in_queue(submit_expansion);
+      SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(speculation_of[u])];
+      if (spec.submitted) costs.wait(spec.ticket);
+      spec.submitted = false;
+      for (std::size_t k = 0; k < spec.heads.size(); ++k) {
+        if (!settled[spec.heads[k]]) relax(u, spec.heads[k], spec.costs[k]);
+      }
+      release_slot(u);
+      continue;
+    }
+
     if (lookahead > 1 && speculation_of[u] >= 0) {
       const std::int32_t slot = speculation_of[u];
-      speculation_of[u] = -1;
-      free_slots.push_back(slot);
+      release_slot(u);
       const SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(slot)];
       if (spec.depart == arrival[u]) {
         ++outcome.stats.speculative_hits;
@@ -122,32 +215,16 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     batch_slots.clear();
     add_tasks(u, nullptr);
     const std::size_t own = tasks.size();
-    if (lookahead > 1) {
-      // Cost the expansions of the next nodes in the queue in the same batch.
-      peeked.clear();
-      std::size_t looked = 0;
-      while (batch_slots.size() + 1 < lookahead && looked < 4 * lookahead && !heap.empty()) {
-        const QueueEntry e = pop();
-        const NodeId w = e.node;
-        if (settled[w] || e.key != arrival[w] + bound(w)) continue;  // would be skipped anyway
-        peeked.push_back(e);
-        ++looked;
-        if (w == goal || speculation_of[w] >= 0) continue;
-        if (free_slots.empty()) {
-          free_slots.push_back(static_cast<std::int32_t>(speculations.size()));
-          speculations.emplace_back();
-        }
-        const std::int32_t slot = free_slots.back();
-        free_slots.pop_back();
-        SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(slot)];
-        spec.depart = arrival[w];
-        spec.heads.clear();
-        batch_slots.push_back({slot, tasks.size()});
-        add_tasks(w, &spec.heads);
-        speculation_of[w] = slot;
-      }
-      for (const QueueEntry& e : peeked) push(e);
-    }
+    // Cost the expansions of the next nodes in the queue in the same batch.
+    for_next_in_queue([&](NodeId w) {
+      const std::int32_t slot = take_slot();
+      SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(slot)];
+      spec.depart = arrival[w];
+      spec.heads.clear();
+      batch_slots.push_back({slot, tasks.size()});
+      add_tasks(w, &spec.heads);
+      speculation_of[w] = slot;
+    });
     if (tasks.empty()) continue;
     results.resize(tasks.size());
     costs.evaluate(tasks, std::span<EdgeCost>(results.data(), tasks.size()));
@@ -159,6 +236,10 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
                         results.begin() + static_cast<std::ptrdiff_t>(first + spec.heads.size()));
     }
     for (std::size_t k = 0; k < own; ++k) relax(u, tasks[k].to, results[k]);
+  }
+  // Window batches still in flight write into `speculations`: let them land.
+  for (const SpeculativeExpansion& spec : speculations) {
+    if (spec.submitted) costs.wait(spec.ticket);
   }
 
   if (progress) progress->on_progress(outcome.stats.nodes_expanded, n);
@@ -180,5 +261,7 @@ const char* to_string(SearchAlgorithm algorithm) noexcept {
 }
 
 const char* to_string(SearchStatus status) noexcept { return status == SearchStatus::ok ? "ok" : "no_route"; }
+
+const char* to_string(LookaheadMode mode) noexcept { return mode == LookaheadMode::window ? "window" : "batch"; }
 
 }  // namespace auvplan
