@@ -129,11 +129,13 @@ def main():
             record("mpi-noop", w, *median_run(mpirun + ["-np", np_, args.binary, "mpi-noop"], args.repeats, MPI_ENV))
 
     ceiling_rows = []
+    alone = None
     for w in range(1, args.max_workers + 1):
         concurrent = concurrent_serial(plan, w, args.repeats)
-        ceiling_rows.append({"workers": w, "serial_alone_seconds": rows[0]["search_seconds"],
+        alone = alone or concurrent
+        ceiling_rows.append({"workers": w, "serial_alone_seconds": round(alone, 4),
                              "concurrent_seconds": round(concurrent, 4),
-                             "ceiling_speedup": round(w * rows[0]["search_seconds"] / concurrent, 3)})
+                             "ceiling_speedup": round(w * alone / concurrent, 3)})
         print(f"ceiling W={w:2d}: {w} serial searches at once take {concurrent:7.3f} s each "
               f"-> best possible speedup {ceiling_rows[-1]['ceiling_speedup']:.3f}", flush=True)
     with open(out / "ceiling.csv", "w", newline="") as f:
