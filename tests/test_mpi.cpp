@@ -107,6 +107,14 @@ TEST_F(Mpi, ProfilesLevelNeedsCeilPOverWRoundsPerEdge) {
     EXPECT_EQ(j.at("stats").at("dispatch_rounds").get<std::uint64_t>(),
               j.at("stats").at("edges_evaluated").get<std::uint64_t>() * per_edge);
   }
+  // Hybrid: every worker thread takes a profile, so 1 rank x 3 threads needs ceil(20/3).
+  const CliRun r = mpirun(2, {"plan", mission, "--json", "--executor", "hybrid", "--threads", "3", "--level",
+                              "profiles"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("stats").at("dispatch_rounds").get<std::uint64_t>(),
+            j.at("stats").at("edges_evaluated").get<std::uint64_t>() * 7u);
+  expect_same_plan(serial_json(), r);
 }
 
 TEST_F(Mpi, BatchLookaheadGivesTheSerialBatchWork) {

@@ -324,41 +324,51 @@ TEST(SearchBruteForce, AStarWithConsistentBoundsMatchesDijkstraOnRandomGraphs) {
   }
 }
 
-// Lookahead costs the next nodes of the queue early, under the cut-offs of the
-// moment; the route, its times and the expansions must not change.
-TEST(SearchLookahead, SameOutcomeAsThePlainSearchOnRandomGraphs) {
-  const std::uint64_t seed = test_seed() + 2;
+// Calls check(instance, bounds, plain outcome, rng) on 300 random instances,
+// half of them with cut-offs honoured, with Dijkstra and with A*.
+template <class Check>
+void on_random_searches(std::uint64_t seed, Check&& check) {
   SCOPED_TRACE("seed " + std::to_string(seed));
   std::mt19937_64 rng(seed);
-  std::uint64_t hits = 0;
   for (int trial = 0; trial < 300; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     RandomInstance inst = random_instance(rng);
     inst.costs.honour_cutoff = trial % 2 == 0;
     const std::vector<double> bounds = static_lower_bounds(inst.graph, inst.costs, inst.goal);
     for (const bool astar : {false, true}) {
+      SCOPED_TRACE(astar ? "A*" : "Dijkstra");
       const std::span<const double> b = astar ? std::span<const double>(bounds) : std::span<const double>();
       const SearchOutcome plain =
           auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart, inst.costs, b);
-      EXPECT_EQ(plain.stats.speculative_hits, 0u);
-      for (const std::size_t lookahead : {2u, 3u, 5u, 16u}) {
-        SCOPED_TRACE("lookahead " + std::to_string(lookahead) + (astar ? ", A*" : ", Dijkstra"));
-        const std::uint64_t batches_before = inst.costs.batches;
-        const SearchOutcome ahead = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
-                                                                   inst.costs, b, nullptr, lookahead);
-        ASSERT_EQ(ahead.status, plain.status);
-        EXPECT_EQ(ahead.nodes, plain.nodes);
-        EXPECT_EQ(ahead.times, plain.times);  // bit for bit
-        EXPECT_EQ(ahead.profiles, plain.profiles);
-        EXPECT_EQ(ahead.stats.nodes_expanded, plain.stats.nodes_expanded);
-        EXPECT_EQ(ahead.stats.batches, inst.costs.batches - batches_before);
-        EXPECT_LE(ahead.stats.batches + ahead.stats.speculative_hits, ahead.stats.nodes_expanded);
-        EXPECT_GE(ahead.stats.edges_evaluated, plain.stats.edges_evaluated);
-        hits += ahead.stats.speculative_hits;
-        if (ahead.status == SearchStatus::ok) check_outcome(inst.graph, inst.costs, ahead, inst.start, inst.goal, inst.depart);
-      }
+      check(inst, b, plain, rng);
     }
   }
+}
+
+// Lookahead costs the next nodes of the queue early, under the cut-offs of the
+// moment; the route, its times and the expansions must not change.
+TEST(SearchLookahead, SameOutcomeAsThePlainSearchOnRandomGraphs) {
+  std::uint64_t hits = 0;
+  on_random_searches(test_seed() + 2, [&](RandomInstance& inst, std::span<const double> b,
+                                          const SearchOutcome& plain, std::mt19937_64&) {
+    EXPECT_EQ(plain.stats.speculative_hits, 0u);
+    for (const std::size_t lookahead : {2u, 3u, 5u, 16u}) {
+      SCOPED_TRACE("lookahead " + std::to_string(lookahead));
+      const std::uint64_t batches_before = inst.costs.batches;
+      const SearchOutcome ahead = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                 inst.costs, b, nullptr, lookahead);
+      ASSERT_EQ(ahead.status, plain.status);
+      EXPECT_EQ(ahead.nodes, plain.nodes);
+      EXPECT_EQ(ahead.times, plain.times);  // bit for bit
+      EXPECT_EQ(ahead.profiles, plain.profiles);
+      EXPECT_EQ(ahead.stats.nodes_expanded, plain.stats.nodes_expanded);
+      EXPECT_EQ(ahead.stats.batches, inst.costs.batches - batches_before);
+      EXPECT_LE(ahead.stats.batches + ahead.stats.speculative_hits, ahead.stats.nodes_expanded);
+      EXPECT_GE(ahead.stats.edges_evaluated, plain.stats.edges_evaluated);
+      hits += ahead.stats.speculative_hits;
+      if (ahead.status == SearchStatus::ok) check_outcome(inst.graph, inst.costs, ahead, inst.start, inst.goal, inst.depart);
+    }
+  });
   EXPECT_GT(hits, 200u);  // the lookahead was exercised
 }
 
@@ -409,61 +419,50 @@ class DelayedCosts final : public EdgeCostBatch {
 };
 
 TEST(SearchLookahead, WindowModeSameOutcomeAndSameWorkHoweverBatchesComplete) {
-  const std::uint64_t seed = test_seed() + 3;
-  SCOPED_TRACE("seed " + std::to_string(seed));
-  std::mt19937_64 rng(seed);
   std::uint64_t hits = 0;
   std::uint64_t wasted = 0;
-  for (int trial = 0; trial < 300; ++trial) {
-    SCOPED_TRACE("trial " + std::to_string(trial));
-    RandomInstance inst = random_instance(rng);
-    inst.costs.honour_cutoff = trial % 2 == 0;
-    const std::vector<double> bounds = static_lower_bounds(inst.graph, inst.costs, inst.goal);
-    for (const bool astar : {false, true}) {
-      const std::span<const double> b = astar ? std::span<const double>(bounds) : std::span<const double>();
-      const SearchOutcome plain =
-          auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart, inst.costs, b);
-      for (const std::size_t lookahead : {1u, 2u, 4u, 16u}) {
-        SCOPED_TRACE("lookahead " + std::to_string(lookahead) + (astar ? ", A*" : ", Dijkstra"));
-        // Synchronous: submit costs at once.
-        const std::uint64_t edges_before = inst.costs.edges;
-        const SearchOutcome sync = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
-                                                                  inst.costs, b, nullptr, lookahead,
-                                                                  auvplan::LookaheadMode::window);
-        EXPECT_EQ(sync.stats.edges_evaluated, inst.costs.edges - edges_before);
-        // Asynchronous, completing in a random order.
-        DelayedCosts delayed(inst.costs, rng());
-        const SearchOutcome async = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
-                                                                   delayed, b, nullptr, lookahead,
-                                                                   auvplan::LookaheadMode::window);
-        EXPECT_EQ(delayed.pending(), 0u);  // nothing left writing into the search's memory
-        for (const SearchOutcome* out : {&sync, &async}) {
-          ASSERT_EQ(out->status, plain.status);
-          EXPECT_EQ(out->nodes, plain.nodes);
-          EXPECT_EQ(out->times, plain.times);  // bit for bit
-          EXPECT_EQ(out->profiles, plain.profiles);
-          EXPECT_EQ(out->stats.nodes_expanded, plain.stats.nodes_expanded);
-          EXPECT_GE(out->stats.edges_evaluated, plain.stats.edges_evaluated);
-          EXPECT_LE(out->stats.speculative_hits, out->stats.nodes_expanded);
-        }
-        // The work is the search's decision, not the executor's timing.
-        EXPECT_EQ(async.stats.edges_evaluated, sync.stats.edges_evaluated);
-        EXPECT_EQ(async.stats.batches, sync.stats.batches);
-        EXPECT_EQ(async.stats.speculative_hits, sync.stats.speculative_hits);
-        if (lookahead == 1) {
-          EXPECT_EQ(sync.stats.speculative_hits, 0u);
-          EXPECT_EQ(sync.stats.edges_evaluated, plain.stats.edges_evaluated);
-        }
-        hits += sync.stats.speculative_hits;
-        wasted += sync.stats.edges_evaluated - plain.stats.edges_evaluated;
-        if (async.status == SearchStatus::ok) {
-          check_outcome(inst.graph, inst.costs, async, inst.start, inst.goal, inst.depart);
-        }
+  on_random_searches(test_seed() + 3, [&](RandomInstance& inst, std::span<const double> b,
+                                          const SearchOutcome& plain, std::mt19937_64& rng) {
+    for (const std::size_t lookahead : {1u, 2u, 4u, 16u}) {
+      SCOPED_TRACE("lookahead " + std::to_string(lookahead));
+      // Synchronous: submit costs at once.
+      const std::uint64_t edges_before = inst.costs.edges;
+      const SearchOutcome sync = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                inst.costs, b, nullptr, lookahead,
+                                                                auvplan::LookaheadMode::window);
+      EXPECT_EQ(sync.stats.edges_evaluated, inst.costs.edges - edges_before);
+      // Asynchronous, completing in a random order.
+      DelayedCosts delayed(inst.costs, rng());
+      const SearchOutcome async = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                 delayed, b, nullptr, lookahead,
+                                                                 auvplan::LookaheadMode::window);
+      EXPECT_EQ(delayed.pending(), 0u);  // nothing left writing into the search's memory
+      for (const SearchOutcome* out : {&sync, &async}) {
+        ASSERT_EQ(out->status, plain.status);
+        EXPECT_EQ(out->nodes, plain.nodes);
+        EXPECT_EQ(out->times, plain.times);  // bit for bit
+        EXPECT_EQ(out->profiles, plain.profiles);
+        EXPECT_EQ(out->stats.nodes_expanded, plain.stats.nodes_expanded);
+        EXPECT_GE(out->stats.edges_evaluated, plain.stats.edges_evaluated);
+        EXPECT_LE(out->stats.speculative_hits, out->stats.nodes_expanded);
+      }
+      // The work is the search's decision, not the executor's timing.
+      EXPECT_EQ(async.stats.edges_evaluated, sync.stats.edges_evaluated);
+      EXPECT_EQ(async.stats.batches, sync.stats.batches);
+      EXPECT_EQ(async.stats.speculative_hits, sync.stats.speculative_hits);
+      if (lookahead == 1) {
+        EXPECT_EQ(sync.stats.speculative_hits, 0u);
+        EXPECT_EQ(sync.stats.edges_evaluated, plain.stats.edges_evaluated);
+      }
+      hits += sync.stats.speculative_hits;
+      wasted += sync.stats.edges_evaluated - plain.stats.edges_evaluated;
+      if (async.status == SearchStatus::ok) {
+        check_outcome(inst.graph, inst.costs, async, inst.start, inst.goal, inst.depart);
       }
     }
-  }
-  EXPECT_GT(hits, 200u);   // the window was exercised
-  EXPECT_GT(wasted, 0u);   // and some of its guesses went stale
+  });
+  EXPECT_GT(hits, 200u);  // the window was exercised
+  EXPECT_GT(wasted, 0u);  // and some of its guesses went stale
 }
 
 TEST(SearchBruteForce, HandPickedTimeDependenceMakesTheLongerPathFaster) {

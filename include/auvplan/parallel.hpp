@@ -71,9 +71,9 @@ struct ExecutorConfig {
   /// otherwise).
   int lookahead = 0;
   /// How the lookahead hands work out (search.hpp). Unset: auto, the window
-  /// for mpi and hybrid at the expansion level (their master answers late, so
-  /// a barrier per batch idles the workers), the batch otherwise (threads
-  /// want few, large batches).
+  /// for mpi and hybrid at the expansion level (their master is asynchronous
+  /// and answers late, so a barrier per batch idles the workers), the batch
+  /// otherwise (threads want few, large batches).
   std::optional<LookaheadMode> lookahead_mode;
   IdlePolicy idle;
   double worker_timeout_s = 300.0;  // a worker silent this long is lost (s), > 0

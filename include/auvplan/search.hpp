@@ -46,8 +46,10 @@ class EdgeCostBatch {
   virtual void evaluate(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) = 0;
   /// Asynchronous use (the window lookahead): hands the batch out and may
   /// return before it is costed. `tasks` is copied; `costs` must stay valid
-  /// until wait(ticket) has returned or ready(ticket) has said true. The
-  /// default costs the batch at once.
+  /// until wait(ticket) has returned or ready(ticket) has said true. An
+  /// implementation that throws from submit, wait or ready drops every batch
+  /// in flight: it writes into no `costs` afterwards. The default costs the
+  /// batch at once.
   virtual Ticket submit(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) {
     evaluate(tasks, costs);
     return 0;
@@ -82,7 +84,7 @@ class SearchProgress {
 struct SearchStats {
   std::uint64_t nodes_expanded = 0;  // nodes settled and expanded
   std::uint64_t edges_evaluated = 0;  // edges costed
-  std::uint64_t batches = 0;         // calls to EdgeCostBatch::evaluate
+  std::uint64_t batches = 0;         // batches handed to EdgeCostBatch (evaluate or submit)
   std::uint64_t speculative_hits = 0;  // expansions served by a lookahead evaluation
 };
 
@@ -99,9 +101,10 @@ struct SearchOutcome {
 /// Runs the search from `start` (leaving at `depart`) to `goal`.
 /// `lower_bound_to_goal` is, per node, a lower bound on the remaining travel time
 /// (time units) for A*; it must be consistent. Pass an empty span for Dijkstra.
-/// `lookahead` (>= 1) is how many expansions one batch holds: the node being
+/// `lookahead` (>= 1) is how many expansions are costed ahead: the node being
 /// expanded and the next lookahead-1 nodes of the queue, costed at their
-/// current arrivals and used only if those still hold when they are settled.
+/// current arrivals and used only if those still hold when they are settled
+/// (in one batch, or in one batch per node with LookaheadMode::window).
 /// The outcome does not depend on it, provided a cost depends on its task's
 /// cut-off only by being reported infeasible when its arrival would exceed
 /// it; the number of batches and of edges costed depend on it and on `mode`

@@ -66,11 +66,11 @@ class MpiMaster final : public MpiExecutor {
     if (config_.workers < 1) {
       throw InputError("--executor mpi: needs at least 2 ranks (a master and a worker); run it under mpirun -np N");
     }
-    // The profiles level deals one chunk per worker per round. Otherwise two
+    // The profiles level deals one bundle per worker per round. Otherwise two
     // bundles in flight hide the master's reply. A master that shares cores
     // with its workers answers late (it sleeps between probes, and it must
-    // wait for a core), so it deals most of a round up front: 32 bundles,
-    // about the round's size at the default lookahead (docs/parallel.md).
+    // wait for a core), so it deals up to 32 bundles per worker: more than a
+    // window of 4 nodes holds (docs/parallel.md).
     if (config_.level == ParallelLevel::profiles) {
       in_flight_limit_ = 1;
     } else {
@@ -98,10 +98,11 @@ class MpiMaster final : public MpiExecutor {
   }
 
   void evaluate(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) override {
-    if (grid_ == nullptr) throw Error(ErrorCode::internal, "executor: begin_search was not called");
-    const auto workers = static_cast<std::uint32_t>(config_.workers);
-    splitter_.evaluate(*grid_, traverser_, config_.level, workers, workers * static_cast<std::uint32_t>(bundle_),
-                       tasks, costs,
+    check_usable();
+    // Every worker thread is a worker to the profiles level: a hybrid rank
+    // takes one profile per thread per round.
+    const auto threads = static_cast<std::uint32_t>(config_.workers) * static_cast<std::uint32_t>(bundle_);
+    splitter_.evaluate(*grid_, traverser_, config_.level, threads, threads, tasks, costs,
                        [this](std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
                               std::span<double> times) { wait(enqueue(edges, chunks, times, {}, nullptr)); });
   }
@@ -111,7 +112,7 @@ class MpiMaster final : public MpiExecutor {
   // level stays synchronous (its rounds are the point of it).
   Ticket submit(std::span<const EdgeTask> tasks, std::span<EdgeCost> costs) override {
     if (config_.level == ParallelLevel::profiles) return EdgeCostExecutor::submit(tasks, costs);
-    if (grid_ == nullptr) throw Error(ErrorCode::internal, "executor: begin_search was not called");
+    check_usable();
     std::unique_ptr<parallel::SplitBatch> batch = take_batch();
     batch->prepare(*grid_, traverser_, tasks);
     parallel::WorkSplitter::expansion_chunks(batch->steps, static_cast<std::uint32_t>(traverser_.profile_count()),
@@ -124,9 +125,11 @@ class MpiMaster final : public MpiExecutor {
     return enqueue(edges, chunks, times, costs, std::move(batch));
   }
   void wait(Ticket ticket) override {
+    check_usable();
     while (!done(ticket)) take_result(true);
   }
   bool ready(Ticket ticket) override {
+    check_usable();
     while (!done(ticket) && take_result(false)) {
     }
     return done(ticket);
@@ -204,7 +207,7 @@ class MpiMaster final : public MpiExecutor {
           MPI_Get_count(&status, MPI_CHAR, &length);
           std::string text(static_cast<std::size_t>(length), '\0');
           MPI_Recv(text.data(), length, MPI_CHAR, status.MPI_SOURCE, tag_error, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-          stopped_ = true;  // a failed worker cannot be stopped politely
+          abandon();  // a failed worker cannot be stopped politely
           throw Error(ErrorCode::worker_failed,
                       "MPI worker rank " + std::to_string(status.MPI_SOURCE) + " failed: " + text);
         }
@@ -222,7 +225,7 @@ class MpiMaster final : public MpiExecutor {
         std::this_thread::sleep_for(std::chrono::microseconds(idle_polls < 200000 ? oversubscribed_sleep_us : 1000));
       }
       if ((idle_polls & 255u) == 0 && std::chrono::steady_clock::now() > deadline) {
-        stopped_ = true;
+        abandon();
         std::ostringstream msg;
         msg << "no answer from MPI worker " << (source == MPI_ANY_SOURCE ? std::string("ranks") : std::to_string(source))
             << " within " << config_.worker_timeout_s << " s (lost worker; see --worker-timeout)";
@@ -340,6 +343,22 @@ class MpiMaster final : public MpiExecutor {
       job.own->reduce(job.costs, static_cast<std::uint32_t>(traverser_.profile_count()));
       spare_batches_.push_back(std::move(job.own));
     }
+    // Its layout may be reused from here on: keep no view of it.
+    job = Job{};
+  }
+
+  // After a worker failure the batches in flight are dropped: their costs
+  // point into a search that is unwinding. Bundles still being sent keep
+  // their buffers (pending_); the run ends anyway.
+  void abandon() {
+    stopped_ = true;
+    failed_ = true;
+    jobs_.clear();
+    undealt_ = 0;
+  }
+  void check_usable() const {
+    if (failed_) throw Error(ErrorCode::worker_failed, "MPI executor: a worker failed earlier; it cannot be used again");
+    if (grid_ == nullptr) throw Error(ErrorCode::internal, "executor: begin_search was not called");
   }
 
   // Finished jobs leave the front of the queue (tickets below first_ticket_ are done).
@@ -374,6 +393,7 @@ class MpiMaster final : public MpiExecutor {
   std::size_t bundle_ = 1;
   const Grid* grid_ = nullptr;
   bool stopped_ = false;
+  bool failed_ = false;
   double worker_cpu_ = 0.0;
   std::uint64_t mission_rounds_ = 0;
   TraverseCounters counters_;

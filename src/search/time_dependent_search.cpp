@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "auvplan/error.hpp"
@@ -27,6 +28,9 @@ struct SpeculativeExpansion {
   EdgeCostBatch::Ticket ticket = 0;
   bool submitted = false;  // window mode: costs arrive through `ticket`
 };
+// The costs buffers are handed to the executor as spans: a reallocating
+// vector of expansions must move them, not copy them.
+static_assert(std::is_nothrow_move_constructible_v<SpeculativeExpansion>);
 
 }  // namespace
 
@@ -137,9 +141,10 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     tasks.clear();
     add_tasks(w, &spec.heads);
     spec.costs.resize(tasks.size());
-    spec.submitted = !tasks.empty();
-    if (spec.submitted) {
+    spec.submitted = false;
+    if (!tasks.empty()) {
       spec.ticket = costs.submit(tasks, spec.costs);
+      spec.submitted = true;
       ++outcome.stats.batches;
       outcome.stats.edges_evaluated += tasks.size();
     }
@@ -169,6 +174,25 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     for (const QueueEntry& e : peeked) push(e);
   };
 
+  // Should the search itself fail with window batches in flight, they must
+  // land before `speculations` goes (an executor that failed drops them).
+  struct DrainOnUnwind {
+    EdgeCostBatch& costs;
+    std::vector<SpeculativeExpansion>& speculations;
+    bool armed = true;
+    void dismiss() { armed = false; }
+    ~DrainOnUnwind() {
+      if (!armed) return;
+      for (const SpeculativeExpansion& spec : speculations) {
+        try {
+          if (spec.submitted) costs.wait(spec.ticket);
+        } catch (...) {
+          return;  // the executor failed: it writes nothing more
+        }
+      }
+    }
+  } drain{costs, speculations};
+
   arrival[start] = depart;
   push({depart + bound(start), start});
   while (!heap.empty()) {
@@ -181,7 +205,8 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     if (progress && (outcome.stats.nodes_expanded & 63u) == 0) progress->on_progress(outcome.stats.nodes_expanded, n);
 
     if (window) {
-      // u first, so that it is ahead of the window's work; then the window.
+      // u first, so that it is ahead of the work this settlement submits
+      // (not of batches already in flight); then the window.
       if (has_current_speculation(u)) {
         ++outcome.stats.speculative_hits;
       } else {
@@ -238,9 +263,11 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     for (std::size_t k = 0; k < own; ++k) relax(u, tasks[k].to, results[k]);
   }
   // Window batches still in flight write into `speculations`: let them land.
-  for (const SpeculativeExpansion& spec : speculations) {
+  for (SpeculativeExpansion& spec : speculations) {
     if (spec.submitted) costs.wait(spec.ticket);
+    spec.submitted = false;
   }
+  drain.dismiss();
 
   if (progress) progress->on_progress(outcome.stats.nodes_expanded, n);
   if (!settled[goal]) return outcome;
