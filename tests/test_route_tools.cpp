@@ -115,6 +115,16 @@ Plans& plans() {
   return p;
 }
 
+// The paper's (true) or the Lofoten (false) planner and its planned route.
+struct PlannedCase {
+  const Planner& planner;
+  const PlanResult& planned;
+};
+PlannedCase planned_case(bool paper) {
+  Plans& p = plans();
+  return paper ? PlannedCase{*p.paper_planner, p.paper} : PlannedCase{*p.lofoten_planner, p.lofoten_result};
+}
+
 }  // namespace
 
 // ================================ evaluate ================================
@@ -124,8 +134,7 @@ Plans& plans() {
 TEST(Evaluate, PlannedRouteReproducesItsArrivalInTheLibrary) {
   for (const bool paper : {true, false}) {
     SCOPED_TRACE(paper ? "paper" : "lofoten");
-    const Planner& planner = paper ? *plans().paper_planner : *plans().lofoten_planner;
-    const PlanResult& planned = paper ? plans().paper : plans().lofoten_result;
+    const auto [planner, planned] = planned_case(paper);
     ASSERT_EQ(planned.status, SearchStatus::ok);
     const PlanResult flown = planner.evaluate(auvplan::route_positions(planned));
     ASSERT_EQ(flown.status, SearchStatus::ok);
@@ -262,8 +271,7 @@ TEST(Evaluate, StraightLineIsNeverFasterThanTheOptimum) {
 TEST(Evaluate, NeighbouringGridRoutesAreNeverFasterThanTheOptimum) {
   for (const bool paper : {true, false}) {
     SCOPED_TRACE(paper ? "paper" : "lofoten");
-    const Planner& planner = paper ? *plans().paper_planner : *plans().lofoten_planner;
-    const PlanResult& best = paper ? plans().paper : plans().lofoten_result;
+    const auto [planner, best] = planned_case(paper);
     const Mission& m = planner.mission();
     const double h = m.grid.spacing;
     const int n = m.grid.sectors;
@@ -390,8 +398,7 @@ TEST(Evaluate, FixedProfileFliesThatBandAndIsNeverFaster) {
 TEST(Replan, FromAPointOfTheRouteAtItsTimeIsNeverSlowerInTheLibrary) {
   for (const bool paper : {true, false}) {
     SCOPED_TRACE(paper ? "paper" : "lofoten");
-    const Planner& planner = paper ? *plans().paper_planner : *plans().lofoten_planner;
-    const PlanResult& planned = paper ? plans().paper : plans().lofoten_result;
+    const auto [planner, planned] = planned_case(paper);
     ASSERT_EQ(planned.status, SearchStatus::ok);
     const std::size_t n = planned.legs.size();
     ASSERT_GE(n, 3u);

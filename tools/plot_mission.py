@@ -475,18 +475,24 @@ def pick_snapshot_sample(samples: list[Sample], band: tuple[float, float], t: fl
     return min(samples, key=lambda s: min(abs(x - t) for x in s.times))
 
 
-def fig6(result: Result, samples: list[Sample], wind: Wind, count: int, prefer: str, path: str, dpi: int):
-    times = snapshot_times(result, count)
+def snapshot_panels(result: Result, samples: list[Sample], count: int, prefer: str, unit: str = ""):
+    """(t, leg, sample, u, v) of each snapshot: the field sample nearest in time to the leg's depth band.
+    Where no sample holds t, the nearest time it holds is shown instead, with a warning."""
     panels = []
-    for t in times:
+    for t in snapshot_times(result, count):
         leg = leg_at(result, t)
         s = pick_snapshot_sample(samples, leg.band, t, prefer)
         u, v, ts = s.at(t)
         if abs(ts - t) > 1e-3 * max(1.0, abs(t)):
-            print(f"plot_mission: warning: no field sample at t = {t:.4g}; showing t = {ts:.4g} from {s.path}",
-                  file=sys.stderr)
+            print(f"plot_mission: warning: no field sample at t = {t:.4g}{unit}; showing t = {ts:.4g}{unit} "
+                  f"from {s.path}", file=sys.stderr)
             t, leg = ts, leg_at(result, ts)
         panels.append((t, leg, s, u, v))
+    return panels
+
+
+def fig6(result: Result, samples: list[Sample], wind: Wind, count: int, prefer: str, path: str, dpi: int):
+    panels = snapshot_panels(result, samples, count, prefer)
     vmax = max(float(np.hypot(u, v).max()) for _, _, _, u, v in panels)
 
     cols = 2 if len(panels) > 1 else 1
@@ -1139,18 +1145,10 @@ def lattice_for(mission: MissionInfo | None) -> tuple[int, int]:
 
 def geo_snapshots(result: Result, samples: list[Sample], forecast: Forecast | None, mission: MissionInfo | None,
                   count: int, prefer: str, path: str, dpi: int):
-    times = snapshot_times(result, count)
     view = geo_view(mission, samples, result)
     fields: dict[str, GeoField] = {}
     panels = []
-    for t in times:
-        leg = leg_at(result, t)
-        s = pick_snapshot_sample(samples, leg.band, t, prefer)
-        u, v, ts = s.at(t)
-        if abs(ts - t) > 1e-3 * max(1.0, abs(t)):
-            print(f"plot_mission: warning: no field sample at t = {t:.4g} s; showing t = {ts:.4g} s from {s.path}",
-                  file=sys.stderr)
-            t, leg = ts, leg_at(result, ts)
+    for t, leg, s, u, v in snapshot_panels(result, samples, count, prefer, unit=" s"):
         if s.path not in fields:
             fields[s.path] = GeoField(s, forecast, view)
         panels.append((t, leg, fields[s.path], u, v))

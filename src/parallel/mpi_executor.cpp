@@ -80,6 +80,7 @@ class MpiMaster final : public MpiExecutor {
     // much latency to every wait (Linux; harmless elsewhere).
     prctl(PR_SET_TIMERSLACK, 1000UL, 0UL, 0UL, 0UL);
     bundle_ = static_cast<std::size_t>(std::max(1, config_.threads_per_worker));
+    pending_.resize(static_cast<std::size_t>(ranks_));
   }
   ~MpiMaster() override {
     try {
@@ -263,7 +264,6 @@ class MpiMaster final : public MpiExecutor {
 
   Ticket enqueue(std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
                  std::span<double> times, std::span<EdgeCost> costs, std::unique_ptr<parallel::SplitBatch> own) {
-    pending_.resize(static_cast<std::size_t>(ranks_));
     jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, 0, chunks.size()});
     const Ticket ticket = first_ticket_ + jobs_.size() - 1;
     if (chunks.empty()) finish(jobs_.back());

@@ -77,7 +77,7 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
   std::vector<std::int32_t> speculation_of(speculate ? n : 0, -1);
   std::vector<SpeculativeExpansion> speculations;
   std::vector<std::int32_t> free_slots;
-  std::vector<std::int32_t> stale_slots;  // window mode: superseded, perhaps still being costed
+  std::vector<std::int32_t> stale_slots;  // window mode: superseded while submitted, perhaps still being costed
   std::vector<QueueEntry> peeked;
   std::vector<std::pair<std::int32_t, std::size_t>> batch_slots;  // (slot, first task) of this batch
 
@@ -129,7 +129,7 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
   const auto release_slot = [&](NodeId w) {
     const std::int32_t slot = speculation_of[w];
     speculation_of[w] = -1;
-    (window ? stale_slots : free_slots).push_back(slot);
+    (speculations[static_cast<std::size_t>(slot)].submitted ? stale_slots : free_slots).push_back(slot);
   };
   // Window mode: w's expansion at its current arrival, one batch of its own.
   const auto submit_expansion = [&](NodeId w) {
