@@ -14,7 +14,7 @@
   <dive_profiles z_min="0" z_max="1000" z_climb_to_max="100" z_min_range="200"
                  n_climb_to_levels="4" n_dive_to_levels="6"/>   <!-- 21 yo-yo bands, 0-200 m .. 100-1000 m -->
   <current model="netcdf">
-    <file path="../../shared/data/Arctic20_1to5Feb_2016.nc"/>
+    <file path="data/Arctic20_1to5Feb_2016.nc"/>
   </current>
   <search algorithm="astar"/>
 </mission>

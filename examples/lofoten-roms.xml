@@ -13,7 +13,7 @@
   <dive_profiles z_min="0" z_max="200" z_climb_to_max="40" z_min_range="50"
                  n_climb_to_levels="4" n_dive_to_levels="6"/>   <!-- the paper's Table I: 20 yo-yo bands -->
   <current model="netcdf">
-    <file path="../../shared/data/Nordic_subset.nc"/>
+    <file path="data/Nordic_subset.nc"/>
   </current>
   <search algorithm="astar"/>
 </mission>

@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/setup.sh
+bash scripts/check-self-contained.sh
 cmake --preset ci
 cmake --build --preset ci
 ctest --preset ci

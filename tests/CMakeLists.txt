@@ -18,6 +18,7 @@ set(AUVPLAN_TEST_SOURCES
   test_export.cpp
   test_forecast_planning.cpp
   test_route_tools.cpp
+  test_geo_frame.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
@@ -29,7 +30,7 @@ foreach(source IN LISTS AUVPLAN_TEST_SOURCES)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    AUVPLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    AUVPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
     AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>")
   if(name STREQUAL "test_mpi")
     # Each case starts up to 4 ranks on a 2-core machine: run them alone.

@@ -48,7 +48,7 @@ constexpr double epoch_2000 = 946684800.0;  // 2000-01-01T00:00:00Z
 
 // Normalised as the mission reader normalises <file path> (messages show that form).
 std::string shared_data(const std::string& name) {
-  return (fs::path(AUVPLAN_SHARED_DATA_DIR) / name).lexically_normal().string();
+  return (fs::path(AUVPLAN_DATA_DIR) / name).lexically_normal().string();
 }
 
 // A scratch folder tagged by the caller (a fixture's folder outlives one test).

@@ -40,7 +40,7 @@ namespace fs = std::filesystem;
 constexpr double pi = std::numbers::pi;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-std::string data_file(const std::string& name) { return std::string(AUVPLAN_SHARED_DATA_DIR) + "/" + name; }
+std::string data_file(const std::string& name) { return std::string(AUVPLAN_DATA_DIR) + "/" + name; }
 const std::string nordic = data_file("Nordic_subset.nc");
 const std::string arctic = data_file("Arctic20_1to5Feb_2016.nc");
 

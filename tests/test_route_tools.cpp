@@ -65,7 +65,7 @@ std::string lofoten_mission(const Scratch& dir) {
   const std::string example = auvplan::testing::source_path("examples/lofoten-roms.xml");
   if (fs::exists(example)) return example;
   const std::string nordic =
-      (fs::path(AUVPLAN_SHARED_DATA_DIR) / "Nordic_subset.nc").lexically_normal().string();
+      (fs::path(AUVPLAN_DATA_DIR) / "Nordic_subset.nc").lexically_normal().string();
   const std::string path = dir.file("lofoten.xml");
   write_text(path, R"(<mission name="lofoten">
   <region lon_min="12.6" lon_max="15.0" lat_min="66.8" lat_max="67.9"/>

@@ -42,14 +42,15 @@ GeoPoint LocalFrame::to_geo(Vec2 p) const {
 Vec2 LocalFrame::east_north_to_frame(GeoPoint p, Vec2 en) const {
   double x = 0.0;
   double y = 0.0;
-  double gamma = 0.0;  // meridian convergence (degrees): true north is gamma clockwise of frame north
+  double gamma = 0.0;  // meridian convergence (degrees): frame north is gamma clockwise of true north
   double k = 1.0;
   projection().Forward(origin_.lon, p.lat, p.lon, x, y, gamma, k);
-  // A vector with bearing b from true north has bearing b + gamma from frame north.
+  // GeographicLib's gamma is the bearing of grid north from true north, so a
+  // vector with bearing b from true north has bearing b - gamma from frame north.
   const double g = gamma * std::numbers::pi / 180.0;
   const double c = std::cos(g);
   const double s = std::sin(g);
-  return {en.x * c + en.y * s, -en.x * s + en.y * c};
+  return {en.x * c - en.y * s, en.x * s + en.y * c};
 }
 
 double LocalFrame::scale(GeoPoint p) const {
