@@ -4,6 +4,16 @@ add_library(auvplan_core STATIC
   field/field_factory.cpp
   field/netcdf_field.cpp
   field/netcdf_reader.cpp
+  field/netcdf/schema.cpp
+  field/netcdf/util.cpp
+  field/netcdf/velocity.cpp
+  field/netcdf/roms_cgrid.cpp
+  field/netcdf/cf_lonlat.cpp
+  field/netcdf/projected_xy.cpp
+  field/netcdf/time_axis.cpp
+  field/netcdf/cf_zlevels.cpp
+  field/netcdf/roms_slevels.cpp
+  field/netcdf/grid_fields.cpp
   field/roms_vertical.cpp
   profiles/dive_profiles.cpp
   traverse/edge_traverser.cpp

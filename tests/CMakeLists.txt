@@ -15,6 +15,7 @@ set(AUVPLAN_TEST_SOURCES
   test_cli.cpp
   test_parallel.cpp
   test_netcdf.cpp
+  test_netcdf_schema.cpp
   test_export.cpp
   test_forecast_planning.cpp
   test_route_tools.cpp
@@ -42,6 +43,7 @@ endforeach()
 add_dependencies(test_cli auvplan)
 add_dependencies(test_forecast_planning auvplan)
 add_dependencies(test_route_tools auvplan)
+add_dependencies(test_netcdf_schema auvplan)
 if(AUVPLAN_WITH_MPI)
   add_dependencies(test_mpi auvplan)
 endif()
