@@ -315,6 +315,7 @@ int run_plan(int argc, char** argv, const PlanOptions& o) {
   if (!o.current.empty()) {
     if (mission.current.model != "netcdf") throw InputError("--current: the mission's current model is not netcdf");
     mission.current.files = o.current;
+    mission.current.file_time_origins.clear();  // the mission's time_origin belonged to its own <file>s
   }
   check_exports(mission.geodetic.has_value(), o.exports);
   if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;

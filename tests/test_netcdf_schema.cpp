@@ -2,16 +2,22 @@
 // (src/field/netcdf/): velocity variables and dimension roles, CF lon/lat,
 // projected x/y, time axis, z-levels, ROMS/CROCO C-grid and s-levels, and the
 // grid fields. Each writes a small file with the NetCDF-C API and checks what
-// its step found, and how.
+// its step found, and how. Then CROCO history files (time without a date and
+// time_origin, a subset of s-levels, bands outside the levels), loaded and
+// planned on.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "auvplan/error.hpp"
+#include "auvplan/geo.hpp"
 #include "field/netcdf/detect.hpp"
+#include "field/netcdf_field.hpp"
 #include "field/netcdf_reader.hpp"
 #include "netcdf_writer.hpp"
 #include "test_support.hpp"
@@ -739,4 +745,267 @@ TEST(SchemaGridFields, BottomMaskAndAngleByStandardNameOrName) {
   Detected bad(write_base(dir, b, "bad.nc"), {{"h", "no_such"}});
   bad.vertical();
   expect_input_error([&] { detect::grid_fields(bad.c); }, {"bad.nc", "no_such", "given for 'h'"});
+}
+
+// ============================== CROCO history files ==============================
+
+namespace {
+
+// A CROCO-like history file: `time` (or only `scrum_time`) in seconds since
+// the run's initialisation without a date, 2 of the run's 4 s-levels (the
+// upper two: CROCO's global Cs_r has all 4, or a Cs_rho variable the 2),
+// a scalar hc, h and zeta, a float mask_rho, the classic C-grid. The current
+// is uniform along x: 0.1 (r + 1) m/s at record r, 0.05 m/s more on the upper level.
+struct Croco {
+  std::size_t nx = 14, ny = 10;
+  std::vector<double> time{0.0, 3600.0, 7200.0, 10800.0, 14400.0, 18000.0, 21600.0};
+  std::string time_name = "time";
+  std::string time_units = "second";
+  bool cs_rho_variable = false;  // false: CROCO's global Cs_r of all levels
+};
+constexpr std::size_t croco_levels = 4;
+const std::vector<double> croco_s_all{-7.0 / 8.0, -5.0 / 8.0, -3.0 / 8.0, -1.0 / 8.0};  // (k - N + 0.5) / N
+const std::vector<double> croco_cs_all{-0.8, -0.5, -0.25, -0.05};
+double croco_lon(std::size_t i) { return 5.0 + 0.02 * static_cast<double>(i); }
+double croco_lat(std::size_t j) { return 60.0 + 0.01 * static_cast<double>(j); }
+// As stored (float).
+double croco_u(std::size_t r, std::size_t k) {
+  return static_cast<double>(static_cast<float>(0.1 * static_cast<double>(r + 1) + (k == 1 ? 0.05 : 0.0)));
+}
+
+std::string write_croco(const TempDir& dir, const Croco& c, const std::string& name = "croco_his.nc") {
+  const std::string path = dir.file(name);
+  const std::size_t nx = c.nx, ny = c.ny, nt = c.time.size(), nz = 2;
+  NcFile o(path);
+  o.dim("time", nt);
+  o.dim("s_rho", nz);
+  o.dim("eta_rho", ny);
+  o.dim("xi_rho", nx);
+  o.dim("eta_u", ny);
+  o.dim("xi_u", nx - 1);
+  o.dim("eta_v", ny - 1);
+  o.dim("xi_v", nx);
+  o.var(c.time_name, {"time"}, {{"long_name", "time since initialization"}, {"units", c.time_units}});
+  o.var("s_rho", {"s_rho"}, {{"long_name", "S-coordinate at RHO-points"}});
+  if (c.cs_rho_variable) {
+    o.var("Cs_rho", {"s_rho"});
+  } else {
+    o.att("", "Cs_r", croco_cs_all);
+  }
+  o.att("", "VertCoordType", "NEW");
+  o.var("hc", {});
+  o.var("lon_rho", {"eta_rho", "xi_rho"});
+  o.var("lat_rho", {"eta_rho", "xi_rho"});
+  o.var("h", {"eta_rho", "xi_rho"});
+  o.var("mask_rho", {"eta_rho", "xi_rho"}, {}, NC_FLOAT);
+  o.var("zeta", {"time", "eta_rho", "xi_rho"}, {}, NC_FLOAT);
+  o.var("u", {"time", "s_rho", "eta_u", "xi_u"}, {}, NC_FLOAT);
+  o.var("v", {"time", "s_rho", "eta_v", "xi_v"}, {}, NC_FLOAT);
+  o.end_definitions();
+  o.put(c.time_name, c.time);
+  o.put("s_rho", {croco_s_all[2], croco_s_all[3]});
+  if (c.cs_rho_variable) o.put("Cs_rho", {croco_cs_all[2], croco_cs_all[3]});
+  o.put("hc", {10.0});
+  std::vector<double> lon(ny * nx), lat(ny * nx), h(ny * nx, 200.0), mask(ny * nx, 1.0);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      lon[j * nx + i] = croco_lon(i);
+      lat[j * nx + i] = croco_lat(j);
+    }
+  mask[ny / 2 * nx + nx - 2] = 0.0;  // one land node, away from the mission
+  o.put("lon_rho", lon);
+  o.put("lat_rho", lat);
+  o.put("h", h);
+  o.put("mask_rho", mask);
+  o.put("zeta", std::vector<double>(nt * ny * nx, 0.0));
+  std::vector<double> u(nt * nz * ny * (nx - 1)), v(nt * nz * (ny - 1) * nx, 0.0);
+  std::size_t q = 0;
+  for (std::size_t r = 0; r < nt; ++r)
+    for (std::size_t k = 0; k < nz; ++k)
+      for (std::size_t n = 0; n < ny * (nx - 1); ++n) u[q++] = croco_u(r, k);
+  o.put("u", u);
+  o.put("v", v);
+  o.close();
+  return path;
+}
+
+constexpr double croco_init = 946684800.0;  // 2000-01-01T00:00:00Z, the run's initialisation in these tests
+
+auvplan::field::NetcdfFieldConfig croco_config(const std::string& path, const auvplan::LocalFrame& frame,
+                                               double begin) {
+  auvplan::field::NetcdfFieldConfig c;
+  c.files = {path};
+  c.frame = &frame;
+  c.region = {-3e3, 3e3, -3e3, 3e3};
+  c.time_origin_epoch = begin;
+  c.time_begin_epoch = begin;
+  c.time_end_epoch = begin + 3600.0;
+  return c;
+}
+
+}  // namespace
+
+TEST(CrocoFile, DatelessTimeWithTimeOriginMapsTheStartToItsRecord) {
+  TempDir dir;
+  const std::string path = write_croco(dir, Croco{});
+  const auvplan::LocalFrame frame(croco_lon(6), croco_lat(5));
+  // The mission starts one hour after the run's initialisation: record 1.
+  auto config = croco_config(path, frame, croco_init + 3600.0);
+  config.time_origins = {"2000-01-01T00:00:00Z"};
+  const auto field = auvplan::field::load_netcdf_field(config);
+  ASSERT_GE(field->info().record_epochs.size(), 2u);
+  EXPECT_EQ(field->info().record_epochs[0], croco_init + 3600.0);
+  EXPECT_EQ(field->info().record_epochs[1], croco_init + 7200.0);
+  EXPECT_EQ(field->info().variables.at("time"), "time (coordinate variable of dimension time)");
+  // Uniform along x: the speed is record r's whatever the grid rotation; at
+  // t = 0 record 1, half an hour later halfway to record 2 (upper level).
+  const auto speed = [&](double t, double z) {
+    const auvplan::Vec2 w = field->velocity(0.0, 0.0, z, t);
+    return std::hypot(w.x, w.y);
+  };
+  EXPECT_NEAR(speed(0.0, 0.0), croco_u(1, 1), 1e-6);
+  EXPECT_NEAR(speed(1800.0, 0.0), 0.5 * (croco_u(1, 1) + croco_u(2, 1)), 1e-6);
+  // The same through the dataset-wide override (auvplan field --variable time_origin=...).
+  auto overall = croco_config(path, frame, croco_init + 3600.0);
+  overall.variables = {{"time_origin", "2000-01-01T00:00:00Z"}};
+  EXPECT_EQ(auvplan::field::load_netcdf_field(overall)->info().record_epochs[0], croco_init + 3600.0);
+}
+
+TEST(CrocoFile, DatelessTimeWithoutTimeOriginNamesTheAttributeAndItsSyntax) {
+  TempDir dir;
+  const std::string path = write_croco(dir, Croco{});
+  const auvplan::LocalFrame frame(croco_lon(6), croco_lat(5));
+  const auto config = croco_config(path, frame, croco_init);
+  expect_input_error([&] { (void)auvplan::field::load_netcdf_field(config); },
+                     {path, "variable 'time'", "'second'", "no reference date", "time_origin=\"2000-01-01T00:00:00Z\"",
+                      "<file path="});
+  // A time origin that is not an ISO time.
+  auto bad = croco_config(path, frame, croco_init);
+  bad.time_origins = {"yesterday"};
+  expect_input_error([&] { (void)auvplan::field::load_netcdf_field(bad); }, {path, "time_origin", "yesterday"});
+}
+
+TEST(CrocoFile, TimeOriginDisagreeingWithTheFilesDateIsAnError) {
+  TempDir dir;
+  Croco c;
+  c.time_units = "seconds since 2000-01-01 00:00:00";
+  const std::string path = write_croco(dir, c);
+  const auvplan::LocalFrame frame(croco_lon(6), croco_lat(5));
+  auto same = croco_config(path, frame, croco_init);
+  same.time_origins = {"2000-01-01T00:00:00Z"};
+  EXPECT_EQ(auvplan::field::load_netcdf_field(same)->info().record_epochs[0], croco_init);
+  auto other = croco_config(path, frame, croco_init);
+  other.time_origins = {"2000-01-02T00:00:00Z"};
+  expect_input_error([&] { (void)auvplan::field::load_netcdf_field(other); },
+                     {path, "variable 'time'", "2000-01-02T00:00:00Z", "2000-01-01T00:00:00Z", "disagrees"});
+}
+
+TEST(CrocoFile, ScrumTimeSubsetOfSLevelsCsRhoScalarHcAndFloatMask) {
+  for (bool cs_rho : {false, true}) {
+    SCOPED_TRACE(cs_rho);
+    TempDir dir;
+    Croco c;
+    c.time_name = "scrum_time";
+    c.cs_rho_variable = cs_rho;
+    const std::string path = write_croco(dir, c);
+    const nc::File f(path);
+    const nc::Schema s = nc::detect_schema(f, {{"time_origin", "2000-01-01T00:00:00Z"}});
+    EXPECT_EQ(s.time.name, "scrum_time");
+    EXPECT_EQ(s.times[3], croco_init + 10800.0);
+    EXPECT_EQ(s.vertical_kind, nc::VerticalKind::s_levels);
+    EXPECT_EQ(s.vtransform, 2);
+    EXPECT_EQ(s.hc, 10.0);
+    // The two levels present, with their own stretching values.
+    ASSERT_EQ(s.cs_r.size(), 2u);
+    EXPECT_EQ(s.cs_r[0], croco_cs_all[2]);
+    EXPECT_EQ(s.cs_r[1], croco_cs_all[3]);
+    EXPECT_EQ(s.cs_r_var.name, cs_rho ? "Cs_rho" : "Cs_r");
+    EXPECT_EQ(s.h.name, "h");
+    EXPECT_EQ(s.zeta.name, "zeta");
+    EXPECT_EQ(s.mask.name, "mask_rho");
+    EXPECT_TRUE(s.c_grid);
+  }
+}
+
+// Outside the file's levels at a point the profile holds the nearest level:
+// with only the upper 2 of 4 s-levels (about 11 and 51 m deep over 200 m of
+// water, zeta 0), a band below the deepest level present is that level's
+// current, a band above the shallowest is the shallowest's, and a band across
+// the deepest is the exact mean of the linear-then-constant profile.
+TEST(CrocoFile, BandsOutsideTheLevelsHoldTheNearestLevel) {
+  TempDir dir;
+  const std::string path = write_croco(dir, Croco{});
+  const auvplan::LocalFrame frame(croco_lon(6), croco_lat(5));
+  auto config = croco_config(path, frame, croco_init);
+  config.time_origins = {"2000-01-01T00:00:00Z"};
+  const auto field = auvplan::field::load_netcdf_field(config);
+  const auto p = field->node_profile(0, 6, 5);
+  ASSERT_TRUE(p.wet);
+  ASSERT_EQ(p.depth.size(), 2u);
+  // Vtransform 2 by hand: S = (hc s + h C) / (hc + h), depth = -(h S).
+  const auto depth_of = [](std::size_t k) { return -200.0 * (10.0 * croco_s_all[k] + 200.0 * croco_cs_all[k]) / 210.0; };
+  EXPECT_NEAR(p.depth[0], depth_of(3), 1e-9);
+  EXPECT_NEAR(p.depth[1], depth_of(2), 1e-9);
+  const double deep = croco_u(0, 0);     // the deeper level present (file level 0)
+  const double shallow = croco_u(0, 1);
+  const auto speed = [&](double top, double bottom) {
+    const auvplan::Vec2 w = field->band_mean(0.0, 0.0, top, bottom, 0.0);
+    return std::hypot(w.x, w.y);
+  };
+  const double d0 = p.depth[0], d1 = p.depth[1];
+  EXPECT_NEAR(speed(d1 + 5.0, 195.0), deep, 1e-12);
+  EXPECT_NEAR(speed(0.0, d0 - 1.0), shallow, 1e-12);
+  EXPECT_NEAR(speed(0.0, 1.0), shallow, 1e-12);
+  // Across the deepest level: (linear part + constant part) / band.
+  const double top = 0.5 * (d0 + d1), bottom = d1 + 20.0;
+  const double mid = 0.5 * (0.5 * (shallow + deep) + deep);
+  EXPECT_NEAR(speed(top, bottom), (mid * (d1 - top) + deep * (bottom - d1)) / (bottom - top), 1e-12);
+}
+
+// The whole path: a geodetic mission on the CROCO file plans with time_origin
+// on <file> and fails (exit 2, nothing written) without it.
+TEST(CrocoFile, MissionPlansWithTimeOriginAndFailsWithoutIt) {
+  TempDir dir;
+  (void)write_croco(dir, Croco{});
+  const auto mission = [&](const std::string& file_attributes) {
+    const std::string path = dir.file("mission.xml");
+    std::ofstream(path) << "<mission name=\"croco\">\n"
+                           "  <region lon_min=\"5.06\" lon_max=\"5.18\" lat_min=\"60.02\" lat_max=\"60.07\"/>\n"
+                           "  <start lon=\"5.08\" lat=\"60.045\" time=\"2000-01-01T01:00:00Z\"/>\n"
+                           "  <goal lon=\"5.16\" lat=\"60.045\"/>\n"
+                           "  <grid sectors=\"2\" spacing=\"1000\"/>\n"
+                           "  <vehicle speed=\"0.4\"/>\n"
+                           "  <current model=\"netcdf\"><file path=\"croco_his.nc\" " +
+                               file_attributes +
+                               "/></current>\n"
+                               "</mission>\n";
+    return path;
+  };
+  const std::string with = mission("time_origin=\"2000-01-01T00:00:00Z\"");
+  const auto ok = auvplan::testing::run_cli({"plan", with, "--json", "-q"});
+  ASSERT_EQ(ok.code, 0) << auvplan::testing::describe(ok);
+  EXPECT_TRUE(auvplan::testing::contains(ok.out, "\"depart_utc\": \"2000-01-01T01:00:00.000Z\"")) << ok.out;
+  // The origin decides which records the start meets: an hour earlier, the
+  // start meets record 2 instead of 1 and the (growing) current is stronger.
+  const auto earlier = auvplan::testing::run_cli(
+      {"plan", mission("time_origin=\"1999-12-31T23:00:00Z\""), "--json", "-q"});
+  ASSERT_EQ(earlier.code, 0) << auvplan::testing::describe(earlier);
+  const auto arrival = [](const std::string& json) {
+    const std::string key = "\"arrival_time\": ";
+    const auto at = json.find(key);
+    return at == std::string::npos ? 0.0 : std::stod(json.substr(at + key.size()));
+  };
+  EXPECT_GT(arrival(ok.out), 0.0);
+  EXPECT_LT(arrival(earlier.out), arrival(ok.out));
+  const std::string without = mission("");
+  const std::string out = dir.file("route.xml");
+  const auto bad = auvplan::testing::run_cli({"plan", without, "-o", out, "-q"});
+  EXPECT_EQ(bad.code, 2) << auvplan::testing::describe(bad);
+  EXPECT_TRUE(auvplan::testing::contains(bad.err, "croco_his.nc")) << bad.err;
+  EXPECT_TRUE(auvplan::testing::contains(bad.err, "time_origin=\"")) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // A time_origin that is not a time is the mission's error, naming the attribute.
+  const auto typo = auvplan::testing::run_cli({"plan", mission("time_origin=\"2000-13-01\""), "-q"});
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_TRUE(auvplan::testing::contains(typo.err, "time_origin")) << typo.err;
 }

@@ -70,6 +70,7 @@ struct CurrentConfig {
   std::vector<std::pair<std::string, double>> parameters;  // analytic models
   std::vector<std::string> files;                          // netcdf: forecast files (absolute paths)
   std::vector<std::pair<std::string, std::string>> variables;  // netcdf: role -> variable name overrides
+  std::vector<std::string> file_time_origins;  // netcdf: per file, ISO 8601 UTC date of dateless time units ("" none)
   std::string source = "<current>";  // for error messages: where the config came from
 };
 

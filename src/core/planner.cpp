@@ -58,6 +58,7 @@ std::shared_ptr<const CurrentField> make_mission_field(const Mission& m) {
   field::NetcdfFieldConfig config;
   config.files = m.current.files;
   for (const auto& [role, name] : m.current.variables) config.variables[role] = name;
+  config.time_origins = m.current.file_time_origins;
   std::optional<LocalFrame> frame;
   if (m.geodetic) frame.emplace(m.geodetic->origin.lon, m.geodetic->origin.lat);
   config.frame = frame ? &*frame : nullptr;

@@ -410,7 +410,7 @@ NetcdfField::NodeProfile NetcdfField::node_profile(std::size_t record, std::size
 
 std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& config) {
   try {
-    const nc::Dataset data(config.files, config.variables);
+    const nc::Dataset data(config.files, config.variables, config.time_origins);
     const nc::Schema& s = data.schema();
     const auto& records = data.records();
     auto field = std::shared_ptr<NetcdfField>(new NetcdfField());

@@ -34,8 +34,14 @@ struct NetcdfFieldConfig {
   /// Explicit variable names, overriding CF detection. Keys: "u", "v", "lon",
   /// "lat", "x", "y", "depth", "time", "mask", "angle", "h", "zeta" (and for
   /// ROMS "Cs_r", "hc", "Vtransform"; "velocity_kind" = "east_north" or
-  /// "grid_relative" forces how u/v are oriented). See docs/netcdf.md.
+  /// "grid_relative" forces how u/v are oriented; "time_origin" = an ISO 8601
+  /// UTC time, see time_origins). See docs/netcdf.md.
   std::map<std::string, std::string> variables;
+  /// Reference date (ISO 8601 UTC, e.g. "2000-01-01T00:00:00Z"; empty: none)
+  /// of files[i]'s time when its units carry none ("second": ROMS/CROCO time
+  /// since initialisation); over variables["time_origin"], which gives it for
+  /// every file. A file with its own date must agree with it.
+  std::vector<std::string> time_origins;
   /// Geodetic missions: the frame lon/lat are projected into. Null for
   /// cartesian missions: the file's projection X/Y (converted to m) are the frame.
   const LocalFrame* frame = nullptr;

@@ -465,13 +465,20 @@ double File::read_scalar(const Var& var) const {
 
 // ============================== dataset ==============================
 
-Dataset::Dataset(const std::vector<std::string>& paths, const std::map<std::string, std::string>& overrides) {
+Dataset::Dataset(const std::vector<std::string>& paths, const std::map<std::string, std::string>& overrides,
+                 const std::vector<std::string>& time_origins) {
   if (paths.empty()) throw InputError("no NetCDF files given");
   std::vector<File> files;
   std::vector<Schema> schemas;
-  for (const auto& p : paths) {
-    files.emplace_back(p);
-    schemas.push_back(detect_schema(files.back(), overrides));
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    files.emplace_back(paths[i]);
+    if (i < time_origins.size() && !time_origins[i].empty()) {
+      auto own = overrides;  // this file's time_origin wins over the dataset's
+      own["time_origin"] = time_origins[i];
+      schemas.push_back(detect_schema(files.back(), own));
+    } else {
+      schemas.push_back(detect_schema(files.back(), overrides));
+    }
   }
   // Order the files by their first time.
   std::vector<std::size_t> order(files.size());

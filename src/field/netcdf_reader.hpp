@@ -161,8 +161,9 @@ struct Schema {
 
 /// Finds the variables of one file. `overrides` maps "u", "v", "lon", "lat",
 /// "x", "y", "depth", "time", "mask", "angle", "h", "zeta" (and "Cs_r", "hc",
-/// "Vtransform") to variable names. Throws InputError naming the file and the
-/// variable.
+/// "Vtransform") to variable names; "time_origin" gives the reference date
+/// (ISO 8601 UTC) of time units without one. Throws InputError naming the file
+/// and the variable.
 [[nodiscard]] Schema detect_schema(const File& file, const std::map<std::string, std::string>& overrides);
 
 /// Parses CF time units "UNITS since DATE" into (seconds per unit, epoch of
@@ -179,9 +180,12 @@ struct RecordRef {
 /// time, records sorted by time; a time present twice (in one file or in two)
 /// is an InputError. Static fields (coordinates, mask, h, angle, s-coordinate
 /// parameters) come from the first file; every file must have the same grid.
+/// `time_origins[i]` (ISO 8601 UTC, empty: none) is file i's "time_origin",
+/// over the one in `overrides`.
 class Dataset {
  public:
-  Dataset(const std::vector<std::string>& paths, const std::map<std::string, std::string>& overrides);
+  Dataset(const std::vector<std::string>& paths, const std::map<std::string, std::string>& overrides,
+          const std::vector<std::string>& time_origins = {});
 
   [[nodiscard]] const Schema& schema() const noexcept { return schemas_.front(); }
   [[nodiscard]] const Schema& schema(std::size_t file) const noexcept { return schemas_[file]; }

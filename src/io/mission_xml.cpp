@@ -113,6 +113,7 @@ void read_netcdf_current(const pugi::xml_node& node, const std::string& source, 
   r.reject_unknown_attributes({"model"});
   m.current.source = r.where();
   m.current.files.clear();
+  m.current.file_time_origins.clear();
   m.current.variables.clear();
   const std::filesystem::path base = std::filesystem::path(source).parent_path();
   for (const pugi::xml_node& child : node.children()) {
@@ -120,10 +121,14 @@ void read_netcdf_current(const pugi::xml_node& node, const std::string& source, 
     const XmlElementReader c(child, source);
     const std::string name = child.name();
     if (name == "file") {
-      c.reject_unknown_attributes({"path"});
+      c.reject_unknown_attributes({"path", "time_origin"});
       const std::filesystem::path path(c.required_text("path"));
       if (path.empty()) c.fail("path", "must not be empty");
       m.current.files.push_back((path.is_absolute() ? path : base / path).lexically_normal().string());
+      // The date of time units without one (ROMS/CROCO "second"), checked now.
+      const std::string origin = c.optional_text("time_origin").value_or("");
+      if (!origin.empty()) (void)parse_iso8601_utc(origin, c.where("time_origin"));
+      m.current.file_time_origins.push_back(origin);
     } else if (name == "variable") {
       c.reject_unknown_attributes({"role", "name"});
       static const char* roles[] = {"u", "v", "lon", "lat", "x", "y", "depth", "time", "mask", "angle", "h", "zeta"};

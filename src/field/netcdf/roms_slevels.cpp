@@ -3,11 +3,42 @@
 // by the CF formula_terms where present), Vtransform; the bottom depth and
 // free surface the transform needs are named for grid_fields.
 #include <cmath>
+#include <utility>
 
 #include "field/netcdf/detect.hpp"
 #include "field/roms_vertical.hpp"
 
 namespace auvplan::field::nc::detect {
+namespace {
+
+// A file with only some of the run's s-levels (a subset of s_rho) whose C(s)
+// covers all N levels (CROCO's global attribute Cs_r): keeps the values of the
+// levels present, matched by s to the run's own levels, the global sc_r or
+// ROMS's s_k = (k - N + 1/2) / N. Leaves `cs` as it is when a level does not match.
+void pick_present_levels(Context& c, const Var& z, std::vector<double>& cs) {
+  const std::size_t n = cs.size();
+  std::vector<double> s_all(n);
+  if (auto g = c.f.global_numbers("sc_r"); g && g->size() == n) {
+    s_all = *g;
+  } else {
+    for (std::size_t k = 0; k < n; ++k) s_all[k] = (static_cast<double>(k) - static_cast<double>(n) + 0.5) / static_cast<double>(n);
+  }
+  std::vector<double> picked;
+  for (double value : c.s.s_rho) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (std::abs(s_all[k] - value) <= 1e-5 / static_cast<double>(n)) {
+        picked.push_back(cs[k]);
+        break;
+      }
+    }
+  }
+  if (picked.size() != c.s.s_rho.size()) return;
+  cs = std::move(picked);
+  c.s.cs_r_var.how += ", the " + std::to_string(cs.size()) + " of " + std::to_string(n) + " levels in " + z.name +
+                      " matched by s";
+}
+
+}  // namespace
 
 bool roms_s_levels(Context& c, const Var& z) {
   const File& f = c.f;
@@ -27,6 +58,10 @@ bool roms_s_levels(Context& c, const Var& z) {
     cs_name = c.overrides.at("Cs_r");
     cs_how = "override";
   }
+  // Some CROCO versions call it Cs_rho.
+  if (!terms.count("C") && !has_override(c.overrides, "Cs_r") && !f.find(cs_name) && !f.global_numbers(cs_name) &&
+      (f.find("Cs_rho") || f.global_numbers("Cs_rho")))
+    cs_name = "Cs_rho";
   if (const Var* v = f.find(cs_name)) {
     s.cs_r = f.read_all(*v);
     s.cs_r_var = {cs_name, cs_how};
@@ -36,6 +71,7 @@ bool roms_s_levels(Context& c, const Var& z) {
   } else {
     f.fail(cs_name, "(s-coordinate stretching curve of '" + z.name + "') is not in the file");
   }
+  if (s.cs_r.size() > s.nz) pick_present_levels(c, z, s.cs_r);
   if (s.cs_r.size() != s.nz)
     f.fail(cs_name, "has " + std::to_string(s.cs_r.size()) + " values, not " + std::to_string(s.nz));
   for (double value : s.cs_r) {

@@ -1,6 +1,7 @@
 // The time coordinate of the velocity's time dimension and its CF units
 // ("UNITS since DATE", Gregorian calendar), converted to epoch seconds.
 #include <cmath>
+#include <optional>
 #include <regex>
 
 #include "auvplan/error.hpp"
@@ -58,6 +59,43 @@ std::pair<double, double> parse_time_units(const std::string& units, const std::
 }
 
 namespace detect {
+namespace {
+
+// The unit and the reference date of the time variable `t`: its CF units
+// "UNITS since DATE", or a bare unit ("second": ROMS/CROCO time since the
+// run's initialisation) with the date given as the time_origin override. A
+// time_origin must agree with the file's own date where it has one.
+std::pair<double, double> time_units_and_origin(const Context& c, const Var& t) {
+  const File& f = c.f;
+  const std::string what = f.where(t) + " (time)";
+  std::optional<double> given;
+  std::string given_text;
+  if (const auto it = c.overrides.find("time_origin"); it != c.overrides.end() && !it->second.empty()) {
+    given_text = it->second;
+    given = parse_iso8601_utc(given_text, f.path() + ": time_origin");
+  }
+  const double bare_unit = time_unit_seconds(trim(t.units));
+  if (!std::isnan(bare_unit)) {
+    if (!given) {
+      throw InputError(what + ": time units '" + t.units +
+                       "' carry no reference date (time since the model run's start); give the date with the "
+                       "time_origin attribute (ISO 8601 UTC) on the file's <file> element in the mission, e.g. "
+                       "<file path=\"" + f.path() + "\" time_origin=\"2000-01-01T00:00:00Z\"/> (auvplan field: "
+                       "--variable time_origin=2000-01-01T00:00:00Z)");
+    }
+    return {bare_unit, *given};
+  }
+  const auto units_origin = parse_time_units(t.units, what);
+  if (given && std::abs(*given - units_origin.second) > 1e-3) {
+    const auto iso = [](double epoch) { return format_iso8601_utc(epoch, epoch == std::floor(epoch) ? 0 : 3); };
+    throw InputError(what + ": time_origin=\"" + given_text + "\" (" + iso(*given) +
+                     ") disagrees with the file's own reference date " + iso(units_origin.second) +
+                     " (units '" + t.units + "'); leave time_origin out or make the two agree");
+  }
+  return units_origin;
+}
+
+}  // namespace
 
 void time_axis(Context& c) {
   const File& f = c.f;
@@ -80,6 +118,17 @@ void time_axis(Context& c) {
       }
     }
   }
+  if (t == nullptr) {
+    // ROMS/CROCO history files: scrum_time or ocean_time, often in units
+    // without a date ("second").
+    for (const auto& var : f.variables()) {
+      if (var.rank() == 1 && var.dims[0] == s.t_dim && one_of(var.name, {"scrum_time", "ocean_time"})) {
+        t = &var;
+        how = "name";
+        break;
+      }
+    }
+  }
   if (t == nullptr) f.fail(s.t_dim, "(time): no time coordinate for dimension '" + s.t_dim + "'");
   if (t->rank() != 1 || t->shape[0] != s.nt) f.fail(*t, "(time) is not a coordinate of dimension " + s.t_dim);
   s.time = {t->name, how};
@@ -87,7 +136,7 @@ void time_axis(Context& c) {
       !one_of(t->calendar, {"gregorian", "standard", "proleptic_gregorian", "julian_gregorian"})) {
     f.fail(*t, "(time) has calendar '" + t->calendar + "'; only the Gregorian calendar is supported");
   }
-  const auto [unit, origin] = parse_time_units(t->units, f.where(*t) + " (time)");
+  const auto [unit, origin] = time_units_and_origin(c, *t);
   s.time_units = t->units;
   const auto raw = f.read_all(*t);
   s.times.resize(raw.size());

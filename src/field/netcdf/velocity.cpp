@@ -52,13 +52,17 @@ int standard_name_kind(const std::string& standard_name, bool x_component) {
                     "eastward_sea_water_velocity_assuming_no_tide", "baroclinic_eastward_sea_water_velocity",
                     "eastward_water_velocity"}))
       return 0;
-    if (one_of(sn, {"x_sea_water_velocity", "sea_water_x_velocity", "surface_x_sea_water_velocity"})) return 1;
+    if (one_of(sn, {"x_sea_water_velocity", "sea_water_x_velocity", "surface_x_sea_water_velocity",
+                    "sea_water_x_velocity_at_u_location"}))  // CROCO
+      return 1;
   } else {
     if (one_of(sn, {"northward_sea_water_velocity", "surface_northward_sea_water_velocity",
                     "northward_sea_water_velocity_assuming_no_tide", "baroclinic_northward_sea_water_velocity",
                     "northward_water_velocity"}))
       return 0;
-    if (one_of(sn, {"y_sea_water_velocity", "sea_water_y_velocity", "surface_y_sea_water_velocity"})) return 1;
+    if (one_of(sn, {"y_sea_water_velocity", "sea_water_y_velocity", "surface_y_sea_water_velocity",
+                    "sea_water_y_velocity_at_v_location"}))  // CROCO
+      return 1;
   }
   return -1;
 }
