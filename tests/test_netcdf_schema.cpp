@@ -762,6 +762,7 @@ struct Croco {
   std::string time_name = "time";
   std::string time_units = "second";
   bool cs_rho_variable = false;  // false: CROCO's global Cs_r of all levels
+  std::vector<double> s_rho{-3.0 / 8.0, -1.0 / 8.0};  // levels 2 and 3 of the run's 4
 };
 constexpr std::size_t croco_levels = 4;
 const std::vector<double> croco_s_all{-7.0 / 8.0, -5.0 / 8.0, -3.0 / 8.0, -1.0 / 8.0};  // (k - N + 0.5) / N
@@ -803,7 +804,7 @@ std::string write_croco(const TempDir& dir, const Croco& c, const std::string& n
   o.var("v", {"time", "s_rho", "eta_v", "xi_v"}, {}, NC_FLOAT);
   o.end_definitions();
   o.put(c.time_name, c.time);
-  o.put("s_rho", {croco_s_all[2], croco_s_all[3]});
+  o.put("s_rho", c.s_rho);
   if (c.cs_rho_variable) o.put("Cs_rho", {croco_cs_all[2], croco_cs_all[3]});
   o.put("hc", {10.0});
   std::vector<double> lon(ny * nx), lat(ny * nx), h(ny * nx, 200.0), mask(ny * nx, 1.0);
@@ -920,11 +921,25 @@ TEST(CrocoFile, ScrumTimeSubsetOfSLevelsCsRhoScalarHcAndFloatMask) {
     EXPECT_EQ(s.cs_r[0], croco_cs_all[2]);
     EXPECT_EQ(s.cs_r[1], croco_cs_all[3]);
     EXPECT_EQ(s.cs_r_var.name, cs_rho ? "Cs_rho" : "Cs_r");
+    if (!cs_rho) {
+      EXPECT_NE(s.cs_r_var.how.find("the 2 of 4 levels in s_rho matched by s"), std::string::npos) << s.cs_r_var.how;
+    }
     EXPECT_EQ(s.h.name, "h");
     EXPECT_EQ(s.zeta.name, "zeta");
     EXPECT_EQ(s.mask.name, "mask_rho");
     EXPECT_TRUE(s.c_grid);
   }
+}
+
+// s-levels that are not the run's own cannot be matched to its global Cs_r.
+TEST(CrocoFile, SLevelsNotOfTheRunAreAnError) {
+  TempDir dir;
+  Croco c;
+  c.s_rho = {-0.3, -0.1};
+  const std::string path = write_croco(dir, c);
+  const nc::File f(path);
+  expect_input_error([&] { (void)nc::detect_schema(f, {{"time_origin", "2000-01-01T00:00:00Z"}}); },
+                     {path, "variable 'Cs_r'", "has 4 values, not 2"});
 }
 
 // Outside the file's levels at a point the profile holds the nearest level:
