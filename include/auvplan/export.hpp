@@ -11,6 +11,7 @@
 #include "auvplan/geometry.hpp"
 #include "auvplan/planner.hpp"
 #include "auvplan/profiles.hpp"
+#include "auvplan/safe_io.hpp"
 
 namespace auvplan {
 
@@ -62,6 +63,18 @@ std::vector<std::string> export_route(const PlanResult& result, ExportFormat for
                                       const ExportOptions& options = {},
                                       std::vector<std::string>* warnings = nullptr);
 
+/// Renders the export like export_route but only adds its files to `out`, which
+/// writes them with the run's other outputs, all or nothing. A goto or yo export
+/// into a folder also creates the folder when missing and removes the files of its
+/// family (goto_lNN.ma, yoNN.ma) that an earlier auvplan export left there.
+void add_export(OutputTransaction& out, const PlanResult& result, ExportFormat format, const std::string& path,
+                const ExportOptions& options = {}, std::vector<std::string>* warnings = nullptr);
+
+/// Checks before planning that an export's destination can be written: the
+/// folder of a file, or a goto/yo folder (which may be created). Throws
+/// InputError for a malformed path and Error(output_failed) otherwise.
+void check_export_destination(ExportFormat format, const std::string& path, const ExportOptions& options = {});
+
 // Slocum coordinates: [-]DDDMM.MMMM, degrees * 100 + minutes, sign for S and W.
 
 /// 73°53.7601'W -> "-7353.7601". Minutes get 4 decimals, rounded half away from
@@ -105,7 +118,10 @@ struct RouteWaypoints {
 /// csv export, "lon,lat", "x,y", or headerless lon,lat) or a Slocum goto_list
 /// .ma file; the format comes from the extension, else from the content.
 /// Throws InputError naming the file and, for text formats, the line.
+/// The file is a regular file (or "-": standard input) of at most 64 MiB.
 [[nodiscard]] RouteWaypoints read_route(const std::string& path);
+/// Parses route text; `path` names it in messages and its extension picks the format.
+[[nodiscard]] RouteWaypoints parse_route(const std::string& text, const std::string& path);
 
 /// The route's points in a planning frame: geodetic routes through `frame`,
 /// cartesian ones as they are. Throws InputError when a geodetic route has no

@@ -11,15 +11,19 @@
 
 namespace auvplan {
 
-/// Writes `content` to `path` through a temporary file in the same folder and a
-/// rename, so a failed run never leaves a partial file. Throws Error(output_failed).
+/// Writes `content` to `path` through a temporary file beside the target and a
+/// rename (following symlinks; a device or FIFO is written directly), so a failed
+/// run never leaves a partial file (auvplan/safe_io.hpp). Throws Error(output_failed).
 void write_file_atomically(const std::string& path, const std::string& content);
 
 /// The result XML: summary, statistics, the profile table and every leg, with
 /// numbers printed to round-trip exactly.
 [[nodiscard]] std::string result_xml(const PlanResult& result);
 /// Reads a result XML back (for evaluation and for tools). Throws InputError.
+/// The file is read as by read_input_file (a regular file within the size limit).
 [[nodiscard]] PlanResult read_result_xml(const std::string& path);
+/// Parses the text of a result XML; `path` names it in messages. Throws InputError.
+[[nodiscard]] PlanResult parse_result_xml(const std::string& text, const std::string& path);
 
 /// The JSON summary printed by `auvplan plan --json`. With a departure sweep,
 /// `departures` lists every candidate; `cpu_seconds` (< 0: unknown) is the CPU

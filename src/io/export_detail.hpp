@@ -6,14 +6,12 @@
 #include <vector>
 
 #include "auvplan/export.hpp"
+#include "auvplan/safe_io.hpp"
 
 namespace auvplan::io {
 
 /// One file to write: where and what.
-struct OutputFile {
-  std::string path;
-  std::string content;
-};
+using OutputFile = auvplan::OutputFile;
 
 /// Shortest text that reads back as the same double ("13.6", "1e-05").
 [[nodiscard]] std::string format_number(double value);

@@ -11,34 +11,12 @@
 #include "auvplan/error.hpp"
 #include "auvplan/io.hpp"
 #include "auvplan/geo.hpp"
+#include "auvplan/safe_io.hpp"
 #include "io/xml_attributes.hpp"
 
 namespace auvplan {
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path temporary =
-      target.parent_path() / (target.filename().string() + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(ErrorCode::output_failed, path + ": cannot create the output file");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw Error(ErrorCode::output_failed, path + ": writing the output file failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw Error(ErrorCode::output_failed, path + ": cannot move the output file into place: " + ec.message());
-  }
-}
+// write_file_atomically: src/io/safe_output.cpp.
 
 namespace {
 
@@ -149,13 +127,18 @@ std::string result_xml(const PlanResult& r) {
 }
 
 PlanResult read_result_xml(const std::string& path) {
+  return parse_result_xml(read_input_file(path, "result file"), path);
+}
+
+PlanResult parse_result_xml(const std::string& text, const std::string& path) {
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
   if (!parsed) {
     std::ostringstream msg;
     msg << path << ": not a readable result XML (byte " << parsed.offset << ": " << parsed.description() << ")";
     throw InputError(msg.str());
   }
+  io::check_utf8_document(doc, path);
   const pugi::xml_node root = doc.child("auvplan_result");
   if (!root) throw InputError(path + ": root element <auvplan_result> not found");
   PlanResult r;

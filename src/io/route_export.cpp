@@ -21,6 +21,7 @@
 #include "auvplan/error.hpp"
 #include "auvplan/export.hpp"
 #include "auvplan/io.hpp"
+#include "auvplan/safe_io.hpp"
 #include "auvplan/version.hpp"
 #include "io/export_detail.hpp"
 
@@ -548,8 +549,18 @@ void check_result(const PlanResult& r, ExportFormat format) {
 
 }  // namespace
 
-std::vector<std::string> export_route(const PlanResult& result, ExportFormat format, const std::string& path,
-                                      const ExportOptions& options, std::vector<std::string>* warnings) {
+namespace {
+
+bool is_folder_export(ExportFormat format, const std::string& path) {
+  if (format != ExportFormat::goto_list && format != ExportFormat::yo) return false;
+  std::error_code ec;
+  return !path.empty() && (path.back() == '/' || std::filesystem::is_directory(path, ec));
+}
+
+}  // namespace
+
+void add_export(OutputTransaction& out, const PlanResult& result, ExportFormat format, const std::string& path,
+                const ExportOptions& options, std::vector<std::string>* warnings) {
   io::check_export_options(options);
   check_result(result, format);
   if (path.empty()) throw InputError(std::string("format ") + to_string(format) + ": the output path is empty");
@@ -564,21 +575,46 @@ std::vector<std::string> export_route(const PlanResult& result, ExportFormat for
     case ExportFormat::csv: files.push_back({path, csv(result)}); break;
     case ExportFormat::netcdf: files.push_back({path, netcdf(result, options, path)}); break;
   }
-  // Every file is written atomically; when one fails, the ones already written
-  // by this call are removed, so a failed export leaves nothing behind.
-  std::vector<std::string> written;
-  try {
-    for (const OutputFile& f : files) {
-      write_file_atomically(f.path, f.content);
-      written.push_back(f.path);
+  if (is_folder_export(format, path)) {
+    const bool go = format == ExportFormat::goto_list;
+    const io::NumberedNames names = io::numbered_names(path, go ? "goto_l" : "yo",
+                                                       go ? options.first_goto_number : options.first_yo_number,
+                                                       to_string(format));
+    out.add_folder(names.folder);
+    std::vector<std::string> keep;
+    for (const OutputFile& f : files) keep.push_back(f.path);
+    for (std::string& stale : stale_numbered_files(names.folder, names.prefix, names.extension, keep)) {
+      out.remove_after_commit(std::move(stale));
     }
-  } catch (...) {
-    for (const std::string& p : written) {
-      std::error_code ignored;
-      std::filesystem::remove(p, ignored);
-    }
-    throw;
   }
+  for (OutputFile& f : files) out.add(std::move(f.path), std::move(f.content));
+  if (warnings) warnings->insert(warnings->end(), notes.begin(), notes.end());
+}
+
+void check_export_destination(ExportFormat format, const std::string& path, const ExportOptions& options) {
+  if (path.empty()) throw InputError(std::string("format ") + to_string(format) + ": the output path is empty");
+  if (format == ExportFormat::goto_list || format == ExportFormat::yo) {
+    const bool go = format == ExportFormat::goto_list;
+    const io::NumberedNames names = io::numbered_names(path, go ? "goto_l" : "yo",
+                                                       go ? options.first_goto_number : options.first_yo_number,
+                                                       to_string(format));
+    if (is_folder_export(format, path)) {
+      check_output_folder(names.folder);
+    } else {
+      check_output_file(names.path(0));
+    }
+    return;
+  }
+  check_output_file(path);
+}
+
+std::vector<std::string> export_route(const PlanResult& result, ExportFormat format, const std::string& path,
+                                      const ExportOptions& options, std::vector<std::string>* warnings) {
+  // All or nothing: a failed export leaves none of its files behind.
+  OutputTransaction out;
+  std::vector<std::string> notes;
+  add_export(out, result, format, path, options, &notes);
+  std::vector<std::string> written = out.commit();
   if (warnings) warnings->insert(warnings->end(), notes.begin(), notes.end());
   return written;
 }

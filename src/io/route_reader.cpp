@@ -19,6 +19,7 @@
 #include "auvplan/error.hpp"
 #include "auvplan/export.hpp"
 #include "auvplan/io.hpp"
+#include "auvplan/safe_io.hpp"
 #include "io/export_detail.hpp"
 #include "io/xml_attributes.hpp"
 
@@ -28,6 +29,8 @@ namespace {
 
 using io::at_line;
 using io::trim;
+
+constexpr int max_geojson_depth = 64;
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -81,7 +84,7 @@ void check_result_xml_lines(const std::string& text, const std::string& path) {
 
 RouteWaypoints from_result_xml(const std::string& text, const std::string& path) {
   check_result_xml_lines(text, path);
-  const PlanResult r = read_result_xml(path);
+  const PlanResult r = parse_result_xml(text, path);
   if (r.legs.empty()) {
     throw InputError(path + ": the result has no route (status " + std::string(to_string(r.status)) + ")");
   }
@@ -178,7 +181,12 @@ class JsonWithLines {
       if (!stack.empty() && stack.back().array) ++stack.back().index;
     };
     using event = nlohmann::json::parse_event_t;
-    const nlohmann::json::parser_callback_t callback = [&](int, event e, nlohmann::json& parsed) {
+    const nlohmann::json::parser_callback_t callback = [&](int depth, event e, nlohmann::json& parsed) {
+      // GeoJSON nests a few levels; a cap keeps the pointer bookkeeping linear.
+      if (depth > max_geojson_depth) {
+        throw InputError(at_line(path, state.line_of_last(), "JSON nested deeper than " +
+                                                                 std::to_string(max_geojson_depth) + " levels"));
+      }
       switch (e) {
         case event::object_start:
         case event::array_start:
@@ -210,6 +218,11 @@ class JsonWithLines {
       std::string message = e.what();
       if (const std::size_t colon = message.find("syntax error"); colon != std::string::npos) message = message.substr(colon);
       throw InputError(at_line(path, line, "not valid JSON: " + message));
+    } catch (const nlohmann::json::exception& e) {
+      // A number beyond the range of a double (1e400) and the like.
+      std::string message = e.what();
+      if (const std::size_t close = message.find("] "); close != std::string::npos) message = message.substr(close + 2);
+      throw InputError(at_line(path, state.line_of_last(), "not valid JSON: " + message));
     }
   }
   [[nodiscard]] const nlohmann::json& json() const noexcept { return json_; }
@@ -509,11 +522,10 @@ RouteFormat detect(const std::string& path, const std::string& text) {
 }  // namespace
 
 RouteWaypoints read_route(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the route file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return parse_route(read_input_file(path, "route file", max_text_input_bytes, true), path);
+}
+
+RouteWaypoints parse_route(const std::string& text, const std::string& path) {
   if (trim(text).empty()) throw InputError(at_line(path, 1, "the file is empty (no route)"));
   switch (detect(path, text)) {
     case RouteFormat::result_xml: return from_result_xml(text, path);
