@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "auvplan/error.hpp"
+#include "field/netcdf_header_check.hpp"
 #include "field/netcdf_reader.hpp"
 
 namespace auvplan::field {
@@ -572,6 +573,8 @@ std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& co
       return off >= off_lo && off <= off_hi;
     };
     // Frame positions of the full grid (NaN where not a candidate), in rolled index space.
+    check_declared_allocation(static_cast<double>(nx) * static_cast<double>(ny), sizeof(Vec2), data.names(),
+                              coord_names);
     std::vector<Vec2> full(nx * ny, Vec2{nan, nan});
     for (std::size_t j = 0; j < ny; ++j) {
       for (std::size_t i = 0; i < nx; ++i) {
@@ -972,6 +975,8 @@ NetcdfDescription describe_netcdf(const std::vector<std::string>& files,
   box.nx = s.nx;
   box.ni = s.nx;
   box.nj = s.ny;
+  check_declared_allocation(static_cast<double>(s.nx) * static_cast<double>(s.ny), sizeof(double), data.names(),
+                            s.u.name);
   const nc::StaticFields statics = nc::read_static(data, box, coords);
   const std::size_t nodes = box.nodes();
   std::vector<std::uint8_t> has_data(nodes, 0);

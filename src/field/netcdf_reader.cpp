@@ -17,6 +17,7 @@
 
 #include "auvplan/error.hpp"
 #include "auvplan/geo.hpp"
+#include "field/netcdf_header_check.hpp"
 #include "field/roms_vertical.hpp"
 
 namespace auvplan::field::nc {
@@ -424,6 +425,7 @@ File::File(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   if (!std::filesystem::exists(path_, ec)) throw InputError(path_ + ": cannot open: no such file");
   if (std::filesystem::is_directory(path_, ec)) throw InputError(path_ + ": cannot open: it is a directory");
+  check_netcdf_before_open(path_);
   const int status = nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
   if (status != NC_NOERR) {
     ncid_ = -1;
@@ -474,6 +476,7 @@ File::File(std::string path) : path_(std::move(path)) {
         const std::string an = aname;
         if (atype == NC_CHAR || atype == NC_STRING) {
           std::string text;
+          check_declared_allocation(static_cast<double>(alen), 1.0, path_, v.name + "' attribute '" + aname);
           if (atype == NC_CHAR) {
             text.resize(alen);
             if (alen > 0) nc_get_att_text(ncid_, varid, aname, text.data());
@@ -499,6 +502,7 @@ File::File(std::string path) : path_(std::move(path)) {
           continue;
         }
         if (alen == 0) continue;
+        check_declared_allocation(static_cast<double>(alen), sizeof(double), path_, v.name + "' attribute '" + aname);
         std::vector<double> values(alen);
         if (nc_get_att_double(ncid_, varid, aname, values.data()) != NC_NOERR) continue;
         if (an == "scale_factor") v.scale_factor = values[0];
@@ -745,6 +749,9 @@ void File::read(const Var& var, const std::vector<std::size_t>& start, const std
 }
 
 std::vector<double> File::read_all(const Var& var) const {
+  double elements = 1.0;
+  for (const std::size_t n : var.shape) elements *= static_cast<double>(n);
+  check_declared_allocation(elements, sizeof(double), path_, var.name);
   std::vector<double> out(var.size());
   std::vector<std::size_t> start(var.rank(), 0);
   read(var, start, var.shape, out.data());
@@ -1398,6 +1405,8 @@ std::vector<double> read_slab(const File& f, const Var& var, const std::string& 
   if (nz_out != nullptr) *nz_out = nz;
   const std::size_t ny = ys.size();
   const std::size_t nx = xs.size();
+  check_declared_allocation(static_cast<double>(nz) * static_cast<double>(ny) * static_cast<double>(nx),
+                            sizeof(double), f.path(), var.name);
   std::vector<double> out(nz * ny * nx, nan);
   const auto yruns = runs_of(ys);
   const auto xruns = runs_of(xs);
