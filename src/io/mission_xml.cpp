@@ -1,10 +1,12 @@
 // Reads mission files (docs/mission-format.md).
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <fstream>
 #include <sstream>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -12,12 +14,21 @@
 
 #include "auvplan/error.hpp"
 #include "auvplan/mission.hpp"
+#include "auvplan/profiles.hpp"
+#include "auvplan/safe_io.hpp"
 #include "io/xml_attributes.hpp"
 
 namespace auvplan {
 namespace {
 
 using io::XmlElementReader;
+
+constexpr double max_grid_vertices = 4e6;
+constexpr double max_cartesian_coordinate = 1e9;  // length units
+constexpr double max_vehicle_speed = 1e6;         // length units per time unit
+constexpr double min_step_fraction = 1e-3;        // of the grid spacing
+constexpr double min_tolerance = 1e-12;
+constexpr double max_search_effort = 1e9;         // (edge, profile) travel times
 
 pugi::xml_node required_child(const pugi::xml_node& parent, const char* name, const std::string& source) {
   const pugi::xml_node child = parent.child(name);
@@ -61,6 +72,7 @@ GeoPoint read_geo_point(const XmlElementReader& r, const GeodeticMission& g) {
 void read_geodetic(const pugi::xml_node& root, const pugi::xml_node& region, const std::string& source, Mission& m) {
   const XmlElementReader r(region, source);
   r.reject_unknown_attributes({"lon_min", "lon_max", "lat_min", "lat_max"});
+  r.reject_content();
   GeodeticMission g;
   g.lon_min = r.required_number("lon_min");
   g.lon_max = r.required_number("lon_max");
@@ -76,10 +88,12 @@ void read_geodetic(const pugi::xml_node& root, const pugi::xml_node& region, con
 
   const XmlElementReader start(required_child(root, "start", source), source);
   start.reject_unknown_attributes({"lon", "lat", "time"});
+  start.reject_content();
   g.start = read_geo_point(start, g);
   g.start_epoch = parse_iso8601_utc(start.required_text("time"), start.where("time"));
   const XmlElementReader goal(required_child(root, "goal", source), source);
   goal.reject_unknown_attributes({"lon", "lat"});
+  goal.reject_content();
   g.goal = read_geo_point(goal, g);
   if (g.goal.lon == g.start.lon && g.goal.lat == g.start.lat) goal.fail("lon", "the goal equals the start");
 
@@ -94,8 +108,15 @@ void read_geodetic(const pugi::xml_node& root, const pugi::xml_node& region, con
 void read_region(const pugi::xml_node& node, const std::string& source, Mission& m) {
   const XmlElementReader r(node, source);
   r.reject_unknown_attributes({"xmin", "xmax", "ymin", "ymax"});
+  r.reject_content();
   m.region = {r.required_number("xmin"), r.required_number("xmax"), r.required_number("ymin"),
               r.required_number("ymax")};
+  // Coordinates far beyond any ocean (in any unit) only make the search run away.
+  for (const char* a : {"xmin", "xmax", "ymin", "ymax"}) {
+    if (std::abs(r.required_number(a)) > max_cartesian_coordinate) {
+      r.fail(a, "must be within +-1e9 (length units)");
+    }
+  }
   if (!(m.region.x_max > m.region.x_min)) r.fail("xmax", "must be greater than xmin");
   if (!(m.region.y_max > m.region.y_min)) r.fail("ymax", "must be greater than ymin");
 }
@@ -119,6 +140,7 @@ void read_netcdf_current(const pugi::xml_node& node, const std::string& source, 
     if (child.type() != pugi::node_element) continue;
     const XmlElementReader c(child, source);
     const std::string name = child.name();
+    c.reject_content();
     if (name == "file") {
       c.reject_unknown_attributes({"path"});
       const std::filesystem::path path(c.required_text("path"));
@@ -134,6 +156,11 @@ void read_netcdf_current(const pugi::xml_node& node, const std::string& source, 
       m.current.variables.emplace_back(role, c.required_text("name"));
     } else {
       throw InputError(source + ": <" + name + ">: unknown element in <current> (known: file variable)");
+    }
+  }
+  for (const pugi::xml_node& child : node.children()) {
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
+      throw InputError(r.where() + ": unexpected text inside (<current> takes <file> and <variable> elements only)");
     }
   }
   if (m.current.files.empty()) r.fail("model", "model 'netcdf' needs at least one <file path=\"...\"/>");
@@ -157,6 +184,7 @@ void read_current(const pugi::xml_node& node, const std::string& source, Mission
   std::vector<std::string> known{"model"};
   for (const ModelParameterInfo& p : model_parameters(m.current.model)) known.push_back(p.name);
   r.reject_unknown_attributes(known);
+  r.reject_content();  // an analytic model reads no <file> or <variable>
   m.current.source = r.where();
   m.current.parameters.clear();
   for (const pugi::xml_attribute& a : node.attributes()) {
@@ -174,6 +202,7 @@ void read_dive_profiles(const pugi::xml_node& node, const std::string& source, M
   const XmlElementReader r(node, source);
   r.reject_unknown_attributes(
       {"z_min", "z_max", "z_climb_to_max", "z_min_range", "n_climb_to_levels", "n_dive_to_levels"});
+  r.reject_content();
   DiveProfileConfig c;
   c.z_min = r.number_or("z_min", c.z_min);
   c.z_max = r.number_or("z_max", c.z_max);
@@ -186,16 +215,40 @@ void read_dive_profiles(const pugi::xml_node& node, const std::string& source, M
   m.dive_profiles = c;
 }
 
+// The search settles each grid vertex once and costs every edge out of it for
+// every profile: this bound on (edge, profile) evaluations keeps a plan in
+// minutes and is refused up front rather than run away.
+void check_search_effort(const Mission& m, const XmlElementReader& grid) {
+  const double vertices = (std::floor((m.region.x_max - m.region.x_min) / m.grid.spacing) + 1) *
+                          (std::floor((m.region.y_max - m.region.y_min) / m.grid.spacing) + 1);
+  int neighbours = 0;
+  for (int dy = -m.grid.sectors; dy <= m.grid.sectors; ++dy) {
+    for (int dx = -m.grid.sectors; dx <= m.grid.sectors; ++dx) {
+      if ((dx != 0 || dy != 0) && std::gcd(dx, dy) == 1) ++neighbours;
+    }
+  }
+  const double profiles = m.dive_profiles ? static_cast<double>(make_dive_profiles(*m.dive_profiles).size()) : 1.0;
+  const double effort = vertices * neighbours * profiles;
+  if (effort > max_search_effort) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the search could cost %.3g (edge, profile) travel times, more than the limit of 1e9: "
+                  "coarsen the grid or use fewer dive-profile levels", effort);
+    grid.fail("spacing", text);
+  }
+}
+
 }  // namespace
 
 Mission parse_mission(const std::string& xml, const std::string& source) {
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_string(xml.c_str());
+  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size());
   if (!parsed) {
     std::ostringstream msg;
     msg << source << ": malformed XML at byte " << parsed.offset << ": " << parsed.description();
     throw InputError(msg.str());
   }
+  io::check_utf8_document(doc, source);
   const pugi::xml_node root = doc.document_element();
   if (std::string(root.name()) != "mission") {
     throw InputError(source + ": root element is <" + std::string(root.name()) + ">, expected <mission>");
@@ -213,6 +266,11 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   m.source = source;
   const XmlElementReader mission_reader(root, source);
   mission_reader.reject_unknown_attributes({"name"});
+  for (const pugi::xml_node& child : root.children()) {
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
+      throw InputError(source + ": <mission>: unexpected text inside (<mission> holds elements only)");
+    }
+  }
   m.name = mission_reader.optional_text("name").value_or("mission");
 
   const pugi::xml_node region = required_child(root, "region", source);
@@ -224,6 +282,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
 
     const XmlElementReader start(required_child(root, "start", source), source);
     start.reject_unknown_attributes({"x", "y", "time"});
+    start.reject_content();
     m.start = read_point(start, m.region);
     const auto time_text = start.optional_text("time");
     if (time_text && !io::parse_finite_number(*time_text) && time_text->find('-') != std::string::npos &&
@@ -235,26 +294,31 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
 
     const XmlElementReader goal(required_child(root, "goal", source), source);
     goal.reject_unknown_attributes({"x", "y"});
+    goal.reject_content();
     m.goal = read_point(goal, m.region);
     if (m.goal == m.start) goal.fail("x", "the goal equals the start");
   }
 
   const XmlElementReader grid(required_child(root, "grid", source), source);
   grid.reject_unknown_attributes({"sectors", "spacing"});
+  grid.reject_content();
   m.grid.sectors = grid.integer_or("sectors", 3);
   if (m.grid.sectors < 1 || m.grid.sectors > 4) grid.fail("sectors", "must be 1, 2, 3 or 4");
   m.grid.spacing = grid.required_number("spacing");
   if (!(m.grid.spacing > 0.0)) grid.fail("spacing", "must be > 0 (length units)");
   const double vertices = (std::floor((m.region.x_max - m.region.x_min) / m.grid.spacing) + 1) *
                           (std::floor((m.region.y_max - m.region.y_min) / m.grid.spacing) + 1);
-  if (vertices > 5e7) grid.fail("spacing", "gives more than 5e7 grid vertices");
+  if (vertices > max_grid_vertices) grid.fail("spacing", "gives more than 4e6 grid vertices");
 
   const XmlElementReader vehicle(required_child(root, "vehicle", source), source);
   vehicle.reject_unknown_attributes({"speed", "bottom_margin"});
+  vehicle.reject_content();
   m.vehicle.speed = vehicle.required_number("speed");
   if (!(m.vehicle.speed > 0.0)) vehicle.fail("speed", "must be > 0 (length units per time unit; m/s)");
+  if (m.vehicle.speed > max_vehicle_speed) vehicle.fail("speed", "must be <= 1e6 (length units per time unit; m/s)");
   m.vehicle.bottom_margin = vehicle.number_or("bottom_margin", 0.0);
   if (m.vehicle.bottom_margin < 0.0) vehicle.fail("bottom_margin", "must be >= 0 (m)");
+  if (m.vehicle.bottom_margin > 11000.0) vehicle.fail("bottom_margin", "must be <= 11000 (m)");
 
   if (root.child("dive_profiles")) read_dive_profiles(required_child(root, "dive_profiles", source), source, m);
   read_current(required_child(root, "current", source), source, m);
@@ -266,6 +330,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   if (root.child("search")) {
     const XmlElementReader search(required_child(root, "search", source), source);
     search.reject_unknown_attributes({"algorithm"});
+    search.reject_content();
     const std::string algorithm = search.optional_text("algorithm").value_or("astar");
     if (algorithm == "astar") {
       m.search.algorithm = SearchAlgorithm::astar;
@@ -278,22 +343,28 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   if (root.child("integration")) {
     const XmlElementReader integration(required_child(root, "integration", source), source);
     integration.reject_unknown_attributes({"max_step", "tolerance"});
+    integration.reject_content();
     m.integration.max_step = integration.number_or("max_step", 0.0);
     if (m.integration.max_step < 0.0) integration.fail("max_step", "must be > 0 (length units), or 0 for the default");
+    // A step far below the grid spacing makes every edge take thousands of steps.
+    if (m.integration.max_step > 0.0 && m.integration.max_step < m.grid.spacing * min_step_fraction) {
+      integration.fail("max_step", "must be >= spacing / 1000 (length units), or 0 for the default");
+    }
     m.integration.tolerance = integration.number_or("tolerance", m.integration.tolerance);
     if (!(m.integration.tolerance >= 0.0) || !(m.integration.tolerance < 1e-2)) {
       integration.fail("tolerance", "must be in (0, 0.01) (relative error per step), or 0 for the default");
     }
+    if (m.integration.tolerance > 0.0 && m.integration.tolerance < min_tolerance) {
+      integration.fail("tolerance", "must be >= 1e-12 (below, rounding errors dominate and steps shrink without end)");
+    }
   }
+  check_search_effort(m, grid);
   return m;
 }
 
 Mission read_mission(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the mission file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_mission(text.str(), path);
+  const std::string source = path == "-" ? std::string("<stdin>") : path;
+  return parse_mission(read_input_file(path, "mission file", max_text_input_bytes, true), source);
 }
 
 }  // namespace auvplan

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "auvplan/error.hpp"
+#include "auvplan/safe_io.hpp"
 
 namespace auvplan::io {
 
@@ -73,6 +74,47 @@ void XmlElementReader::reject_unknown_attributes(const std::vector<std::string>&
       for (const auto& k : known) list += " " + k;
       fail(a.name(), "unknown attribute (known:" + list + ")");
     }
+  }
+}
+
+void XmlElementReader::reject_content() const {
+  for (const pugi::xml_node& child : node_.children()) {
+    if (child.type() == pugi::node_element) {
+      throw InputError(where() + ": unexpected element <" + std::string(child.name()) + "> inside (<" +
+                       node_.name() + "> takes attributes only)");
+    }
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
+      std::string text = child.value();
+      if (text.find_first_not_of(" \t\r\n") == std::string::npos) continue;
+      if (text.size() > 40) text = text.substr(0, 40) + "...";
+      throw InputError(where() + ": unexpected text \"" + escape_invalid_utf8(text) + "\" inside (<" + node_.name() +
+                       "> takes attributes only)");
+    }
+  }
+}
+
+void check_utf8_document(const pugi::xml_document& doc, const std::string& source) {
+  // Iterative walk: a deeply nested document must not exhaust the stack.
+  pugi::xml_node node = doc.first_child();
+  while (node) {
+    const std::string element = escape_invalid_utf8(node.name());
+    if (!is_valid_utf8(node.name())) throw InputError(source + ": <" + element + ">: the element name is not UTF-8");
+    for (const pugi::xml_attribute& a : node.attributes()) {
+      if (!is_valid_utf8(a.name()) || !is_valid_utf8(a.value())) {
+        throw InputError(source + ": <" + element + " " + escape_invalid_utf8(a.name()) + "=\"" +
+                         escape_invalid_utf8(a.value()) + "\">: not UTF-8 (names and text must be UTF-8)");
+      }
+    }
+    if (!is_valid_utf8(node.value())) {
+      const std::string parent = escape_invalid_utf8(node.parent().name());
+      throw InputError(source + ": <" + parent + ">: text \"" + escape_invalid_utf8(node.value()) + "\" is not UTF-8");
+    }
+    if (node.first_child()) {
+      node = node.first_child();
+      continue;
+    }
+    while (node && !node.next_sibling()) node = node.parent();
+    if (node) node = node.next_sibling();
   }
 }
 

@@ -24,6 +24,9 @@ class XmlElementReader {
   [[nodiscard]] std::optional<std::string> optional_text(const char* attribute) const;
   /// Rejects attributes not in `known` (catches typos such as "sped").
   void reject_unknown_attributes(const std::vector<std::string>& known) const;
+  /// Rejects child elements and text in an element that takes only attributes,
+  /// so nothing in a file is ever silently ignored.
+  void reject_content() const;
 
   /// "FILE: <element attribute="value">"
   [[nodiscard]] std::string where(const char* attribute) const;
@@ -34,6 +37,10 @@ class XmlElementReader {
   pugi::xml_node node_;
   const std::string& source_;
 };
+
+/// Rejects names, attribute values and text that are not UTF-8, naming the
+/// element and attribute (the value shown with \xHH escapes). Throws InputError.
+void check_utf8_document(const pugi::xml_document& doc, const std::string& source);
 
 /// Parses a finite decimal number; nullopt when the whole text is not one.
 [[nodiscard]] std::optional<double> parse_finite_number(const std::string& text);
