@@ -71,17 +71,31 @@ void check_exports(bool geodetic, const std::vector<std::string>& specs) {
   }
 }
 
-// Writes every --export of a finished plan; warnings go to stderr.
-void write_exports(const PlanResult& result, const std::vector<std::string>& specs, int max_waypoints) {
-  std::vector<ExportRequest> requests;
-  for (const std::string& spec : specs) requests.push_back(parse_export_request(spec));
-  ExportOptions options;
-  options.max_waypoints = max_waypoints;
-  for (const ExportRequest& r : requests) {
-    std::vector<std::string> warnings;
-    (void)export_route(result, r.format, r.path, options, &warnings);
-    for (const std::string& w : warnings) std::cerr << "auvplan: warning: " << w << "\n";
+// Checks before any work that -o and every --export can be written (exit 4 if not).
+void check_outputs(const std::string& output, const std::vector<std::string>& specs) {
+  if (!output.empty()) check_output_file(output);
+  for (const std::string& spec : specs) {
+    const ExportRequest r = parse_export_request(spec);
+    check_export_destination(r.format, r.path);
   }
+}
+
+// Writes -o and every --export of a finished run all or nothing; warnings go to stderr.
+void write_outputs(const std::string& output, const std::string& xml, const PlanResult& result,
+                   const std::vector<std::string>& specs, int max_waypoints) {
+  OutputTransaction out;
+  if (!output.empty()) out.add(output, xml);
+  std::vector<std::string> warnings;
+  if (result.status == SearchStatus::ok) {
+    ExportOptions options;
+    options.max_waypoints = max_waypoints;
+    for (const std::string& spec : specs) {
+      const ExportRequest r = parse_export_request(spec);
+      add_export(out, result, r.format, r.path, options, &warnings);
+    }
+  }
+  (void)out.commit();
+  for (const std::string& w : warnings) std::cerr << "auvplan: warning: " << w << "\n";
 }
 
 // Progress on stderr for searches longer than a second, on a terminal only.
@@ -112,28 +126,12 @@ std::unique_ptr<SearchProgress> make_progress(const PlanOptions& o) {
   return std::make_unique<TerminalProgress>();
 }
 
-// "A,B" -> two finite numbers, or InputError naming the option.
-Vec2 parse_pair(const std::string& option, const std::string& text) {
-  const auto comma = text.find(',');
-  try {
-    std::size_t used_a = 0;
-    std::size_t used_b = 0;
-    const std::string first = text.substr(0, comma);
-    const std::string second = comma == std::string::npos ? "" : text.substr(comma + 1);
-    const double a = std::stod(first, &used_a);
-    const double b = std::stod(second, &used_b);
-    if (used_a != first.size() || used_b != second.size() || !std::isfinite(a) || !std::isfinite(b)) throw 0;
-    return {a, b};
-  } catch (...) {
-    throw InputError(option + " '" + text + "': expected two numbers A,B");
-  }
-}
 
 // The replanning start and time of --from/--at, in the mission's frame and time.
 PlanRequest base_request(const Mission& mission, const PlanOptions& o) {
   PlanRequest request;
   if (!o.from.empty()) {
-    const Vec2 p = parse_pair("--from", o.from);
+    const Vec2 p = parse_option_pair("--from", o.from);
     if (mission.geodetic) {
       const GeoPoint g{p.x, p.y};
       if (!mission.geodetic->contains(g)) throw InputError("--from '" + o.from + "': outside the mission region");
@@ -148,8 +146,7 @@ PlanRequest base_request(const Mission& mission, const PlanOptions& o) {
     if (mission.geodetic) {
       request.depart_time = parse_iso8601_utc(o.at, "--at") - mission.geodetic->start_epoch;
     } else {
-      const auto t = parse_pair("--at", o.at + ",0");
-      request.depart_time = t.x;
+      request.depart_time = parse_option_time("--at", o.at);
     }
   }
   return request;
@@ -171,7 +168,9 @@ ExecutorConfig executor_config(const PlanOptions& o) {
   if (c.kind == ExecutorKind::hybrid && o.threads_per_worker <= 1) {
     c.threads_per_worker = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   }
-  if (!(o.worker_timeout_s > 0.0)) throw InputError("--worker-timeout: must be > 0 (s)");
+  if (!(o.worker_timeout_s > 0.0) || !(o.worker_timeout_s <= 604800.0)) {
+    throw InputError("--worker-timeout: must be in (0, 604800] (s)");
+  }
   c.worker_timeout_s = o.worker_timeout_s;
   return c;
 }
@@ -221,8 +220,7 @@ int report_plan(const PlanOptions& o, PlanResult& result, const ExecutorConfig& 
   result.stats.workers = config.kind == ExecutorKind::serial ? 1 : config.workers;
   result.stats.total_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count();
-  if (!o.output.empty()) write_file_atomically(o.output, result_xml(result));
-  if (result.status == SearchStatus::ok) write_exports(result, o.exports, o.max_waypoints);
+  write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << result_json(result, candidates, cpu_seconds);
   } else if (result.status == SearchStatus::ok) {
@@ -247,19 +245,6 @@ struct SampleOptions {
   int nx = 60;
   int ny = 40;
 };
-
-std::pair<double, double> parse_band(const std::string& text) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw InputError("--band '" + text + "': expected TOP:BOTTOM in m");
-  try {
-    const double top = std::stod(text.substr(0, colon));
-    const double bottom = std::stod(text.substr(colon + 1));
-    if (!(bottom >= top) || top < 0.0) throw InputError("--band '" + text + "': needs 0 <= TOP <= BOTTOM (m)");
-    return {top, bottom};
-  } catch (const std::logic_error&) {
-    throw InputError("--band '" + text + "': expected TOP:BOTTOM in m");
-  }
-}
 
 int run_plan_local(const Planner& planner, const PlanOptions& o, const ExecutorConfig& config) {
   std::unique_ptr<EdgeCostExecutor> executor = make_local_executor(planner.traverser(), config);
@@ -317,6 +302,8 @@ int run_plan(int argc, char** argv, const PlanOptions& o) {
     mission.current.files = o.current;
   }
   check_exports(mission.geodetic.has_value(), o.exports);
+  check_outputs(o.output, o.exports);
+  if (!o.depart_window.empty()) (void)parse_departure_window(o.depart_window);
   if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
   if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
   const ExecutorConfig config = executor_config(o);
@@ -363,13 +350,16 @@ int run_evaluate(const EvaluateCliOptions& o) {
   const Planner planner(read_mission(o.mission));
   const Mission& mission = planner.mission();
   check_exports(mission.geodetic.has_value(), o.exports);
+  check_outputs(o.output, o.exports);
   std::vector<Vec2> waypoints;
   EvaluateOptions options;
   if (o.straight) {
     waypoints = straight_line(mission);
     options.source = "--straight";
   } else {
-    const RouteWaypoints route = read_route(o.route);
+    // The route file is read once: a FIFO or standard input cannot be read twice.
+    const std::string route_text = read_input_file(o.route, "route file", max_text_input_bytes, true);
+    const RouteWaypoints route = parse_route(route_text, o.route);
     std::optional<LocalFrame> frame;
     if (mission.geodetic) frame.emplace(mission.geodetic->origin.lon, mission.geodetic->origin.lat);
     waypoints = route_frame_positions(route, frame ? &*frame : nullptr);
@@ -378,7 +368,7 @@ int run_evaluate(const EvaluateCliOptions& o) {
     if (route.format == "result_xml") {
       // A result planned in this mission's frame is flown on its own frame
       // coordinates, so re-evaluating it reproduces it bit for bit.
-      const PlanResult planned = read_result_xml(o.route);
+      const PlanResult planned = parse_result_xml(route_text, o.route);
       const bool same_frame = planned.geo.has_value() == mission.geodetic.has_value() &&
                               (!planned.geo || (planned.geo->origin.lon == mission.geodetic->origin.lon &&
                                                 planned.geo->origin.lat == mission.geodetic->origin.lat));
@@ -390,15 +380,14 @@ int run_evaluate(const EvaluateCliOptions& o) {
     }
   }
   if (!o.profile.empty()) {
-    const auto [top, bottom] = parse_band(o.profile);
+    const auto [top, bottom] = parse_option_band("--profile", o.profile);
     options.fixed_profile = DiveProfile{top, bottom};
   }
   PlanOptions as_plan;
   as_plan.at = o.at;
   options.depart_time = base_request(mission, as_plan).depart_time;
   const PlanResult result = planner.evaluate(waypoints, options);
-  if (!o.output.empty()) write_file_atomically(o.output, result_xml(result));
-  if (result.status == SearchStatus::ok) write_exports(result, o.exports, o.max_waypoints);
+  write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << result_json(result);
   } else if (result.status == SearchStatus::ok) {
@@ -415,7 +404,8 @@ int run_export(const std::string& result_path, const std::vector<std::string>& s
   const PlanResult result = read_result_xml(result_path);
   if (result.status != SearchStatus::ok) throw InputError(result_path + ": the result has no route to export");
   check_exports(result.geo.has_value(), specs);
-  write_exports(result, specs, max_waypoints);
+  check_outputs("", specs);
+  write_outputs("", "", result, specs, max_waypoints);
   return exit_code_ok;
 }
 
@@ -447,6 +437,8 @@ int run_profiles(const ProfilesOptions& o) {
 }
 
 int run_sample(const SampleOptions& o) {
+  if (!o.output.empty()) check_output_file(o.output);
+  check_option_times("--times", o.times);
   const Planner planner(read_mission(o.mission));
   const Mission& mission = planner.mission();
   const CurrentField& field = planner.field();
@@ -454,7 +446,7 @@ int run_sample(const SampleOptions& o) {
   sampling.nx = o.nx;
   sampling.ny = o.ny;
   sampling.times = o.times.empty() ? std::vector<double>{mission.start_time} : o.times;
-  if (!o.band.empty()) std::tie(sampling.z_top, sampling.z_bottom) = parse_band(o.band);
+  if (!o.band.empty()) std::tie(sampling.z_top, sampling.z_bottom) = parse_option_band("--band", o.band);
   std::optional<LocalFrame> frame;
   if (mission.geodetic) frame.emplace(mission.geodetic->origin.lon, mission.geodetic->origin.lat);
   const std::string json = sample_field_json(field, mission.region, sampling, frame ? &*frame : nullptr);

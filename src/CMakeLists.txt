@@ -4,6 +4,7 @@ add_library(auvplan_core STATIC
   field/field_factory.cpp
   field/netcdf_field.cpp
   field/netcdf_reader.cpp
+  field/netcdf_header_check.cpp
   field/roms_vertical.cpp
   profiles/dive_profiles.cpp
   traverse/edge_traverser.cpp
@@ -19,6 +20,9 @@ add_library(auvplan_core STATIC
   io/route_export.cpp
   io/slocum_format.cpp
   io/route_reader.cpp
+  io/safe_input.cpp
+  io/safe_output.cpp
+  cli/option_values.cpp
 )
 add_library(auvplan::core ALIAS auvplan_core)
 target_include_directories(auvplan_core

@@ -292,7 +292,8 @@ DepartureWindow parse_departure_window(const std::string& text) {
     throw InputError("--depart-window '" + text + "': needs finite T0 <= T1");
   }
   if (!(w.step > 0.0) || !std::isfinite(w.step)) throw InputError("--depart-window '" + text + "': DT must be > 0");
-  if ((w.last - w.first) / w.step > 1e5) {
+  // The count departure_times() plans: floor(...) + 1.
+  if (std::floor((w.last - w.first) / w.step * (1.0 + 1e-12)) + 1.0 > 1e5) {
     throw InputError("--depart-window '" + text + "': more than 100000 departures");
   }
   return w;
