@@ -180,6 +180,28 @@ TEST_F(Mpi, AHungWorkerIsDetectedByTheTimeout) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
+// Issue 17, defect 13: the timeout names the rank that hangs (rank 1, the one
+// with work in flight), not just "ranks".
+TEST_F(Mpi, HostileTimeoutNamesTheHungRank) {
+  const CliRun r = mpirun(3, {"plan", mission, "--executor", "mpi", "--inject-fault", "hang:5", "--worker-timeout",
+                              "2"});
+  EXPECT_EQ(r.code, 5) << describe(r);
+  EXPECT_TRUE(contains(r.err, "no answer from MPI worker rank 1 within 2 s")) << r.err;
+}
+
+// Issue 17, defect 13: a worker killed by SIGKILL (the OOM killer) cannot report
+// itself; mpirun ends the job, exits 128 + 9 = 137 and names the rank
+// (docs/parallel.md). Nothing is written.
+TEST_F(Mpi, HostileWorkerKilledBySignalEndsTheRunWithMpirunNamingTheRank) {
+  const TempDir dir;
+  const CliRun r = mpirun(3, {"plan", mission, "--executor", "mpi", "--inject-fault", "kill:5", "--worker-timeout",
+                              "30", "-o", dir.file("route.xml")});
+  EXPECT_EQ(r.code, 137) << describe(r);
+  EXPECT_TRUE(contains(r.err + r.out, "rank 1")) << describe(r);
+  EXPECT_TRUE(contains(r.err + r.out, "signal 9")) << describe(r);
+  EXPECT_TRUE(dir.entries().empty());
+}
+
 TEST_F(Mpi, AWorkerThatDiesEndsTheRun) {
   const TempDir dir;
   const CliRun r = mpirun(3, {"plan", mission, "--json", "--executor", "mpi", "--inject-fault", "exit:5",

@@ -55,7 +55,7 @@ struct IdlePolicy {
 /// Test-only fault injection for the failure tests: worker rank/thread 1 fails
 /// after it has done `after_tasks` tasks.
 struct FaultInjection {
-  enum class Kind { none, throw_error, hang, exit_process };
+  enum class Kind { none, throw_error, hang, exit_process, kill_process };
   Kind kind = Kind::none;
   std::uint64_t after_tasks = 0;
 };

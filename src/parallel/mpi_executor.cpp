@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -146,7 +147,8 @@ class MpiMaster final : public MpiExecutor {
     std::vector<DepartureCandidate> out(departures.size());
     std::size_t next = 0;
     std::size_t done = 0;
-    std::vector<int> busy(static_cast<std::size_t>(ranks_), 0);
+    std::vector<int>& busy = sweep_busy_;
+    busy.assign(static_cast<std::size_t>(ranks_), 0);
     std::vector<double> message{0.0, start ? 1.0 : 0.0, start ? start->x : 0.0, start ? start->y : 0.0};
     const auto hand_out = [&](int worker) {
       message[0] = departures[next];
@@ -168,6 +170,7 @@ class MpiMaster final : public MpiExecutor {
       if (next < departures.size()) hand_out(worker);
     }
     if (config_.idle.kind == IdlePolicy::Kind::sleep) broadcast(tag_sleep);
+    busy.clear();
     return out;
   }
 
@@ -185,6 +188,21 @@ class MpiMaster final : public MpiExecutor {
  private:
   void broadcast(int tag) {
     for (int w = 1; w < ranks_; ++w) send_signal(w, tag);
+  }
+
+  // "rank 2" or "ranks 1, 3": the workers the master waits on (work in flight).
+  std::string waiting_ranks() const {
+    std::vector<int> ranks;
+    for (int w = 1; w < ranks_; ++w) {
+      const auto i = static_cast<std::size_t>(w);
+      if (!pending_[i].empty() || (i < sweep_busy_.size() && sweep_busy_[i] != 0)) ranks.push_back(w);
+    }
+    if (ranks.empty()) {
+      for (int w = 1; w < ranks_; ++w) ranks.push_back(w);
+    }
+    std::string text = ranks.size() == 1 ? "rank " : "ranks ";
+    for (std::size_t k = 0; k < ranks.size(); ++k) text += (k ? ", " : "") + std::to_string(ranks[k]);
+    return text;
   }
 
   // Waits for a message with `tag` (from `source`, or anyone). With a core of
@@ -228,7 +246,7 @@ class MpiMaster final : public MpiExecutor {
       if ((idle_polls & 255u) == 0 && std::chrono::steady_clock::now() > deadline) {
         abandon();
         std::ostringstream msg;
-        msg << "no answer from MPI worker " << (source == MPI_ANY_SOURCE ? std::string("ranks") : std::to_string(source))
+        msg << "no answer from MPI worker " << (source == MPI_ANY_SOURCE ? waiting_ranks() : "rank " + std::to_string(source))
             << " within " << config_.worker_timeout_s << " s (lost worker; see --worker-timeout)";
         throw Error(ErrorCode::worker_failed, msg.str());
       }
@@ -404,6 +422,7 @@ class MpiMaster final : public MpiExecutor {
   std::size_t undealt_ = 0;  // jobs_[undealt_] is the first with chunks not dealt yet
   std::vector<double> buffer_;
   std::vector<std::deque<Bundle>> pending_;
+  std::vector<int> sweep_busy_;  // per rank: 1 + the departure it plans, 0 when idle
   std::vector<std::vector<double>> spare_buffers_;
   std::vector<std::unique_ptr<parallel::SplitBatch>> spare_batches_;
 };
@@ -478,6 +497,9 @@ class MpiWorker {
         for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
       case FaultInjection::Kind::exit_process:
         std::_Exit(17);
+      case FaultInjection::Kind::kill_process:
+        std::raise(SIGKILL);  // as the kernel's OOM killer would
+        break;
       case FaultInjection::Kind::none:
         break;
     }
