@@ -285,7 +285,7 @@ const std::vector<BadCase>& bad_cases() {
       {"goal-equals-start.xml", {"<goal x=\"0\">", "the goal equals the start"}},
       {"grid-spacing-zero.xml", {"<grid spacing=\"0\">", "must be > 0"}},
       {"grid-spacing-negative.xml", {"<grid spacing=\"-0.4\">", "must be > 0"}},
-      {"grid-spacing-too-fine.xml", {"<grid spacing=\"1e-4\">", "more than 5e7 grid vertices"}},
+      {"grid-spacing-too-fine.xml", {"<grid spacing=\"1e-4\">", "more than 4e6 grid vertices"}},
       {"grid-sectors-zero.xml", {"<grid sectors=\"0\">", "must be 1, 2, 3 or 4"}},
       {"grid-sectors-five.xml", {"<grid sectors=\"5\">", "must be 1, 2, 3 or 4"}},
       {"grid-sectors-not-integer.xml", {"<grid sectors=\"2.5\">", "must be a whole number"}},
