@@ -347,10 +347,10 @@ std::vector<Vec2> straight_line(const Mission& mission) {
 
 int run_evaluate(const EvaluateCliOptions& o) {
   if (o.straight == !o.route.empty()) throw InputError("evaluate: give either a ROUTE file or --straight");
+  check_outputs(o.output, o.exports);
   const Planner planner(read_mission(o.mission));
   const Mission& mission = planner.mission();
   check_exports(mission.geodetic.has_value(), o.exports);
-  check_outputs(o.output, o.exports);
   std::vector<Vec2> waypoints;
   EvaluateOptions options;
   if (o.straight) {
@@ -439,6 +439,10 @@ int run_profiles(const ProfilesOptions& o) {
 int run_sample(const SampleOptions& o) {
   if (!o.output.empty()) check_output_file(o.output);
   check_option_times("--times", o.times);
+  // nx * ny points, each a band mean, per time: keep a sample within seconds.
+  if (static_cast<double>(o.nx) * o.ny * static_cast<double>(std::max<std::size_t>(1, o.times.size())) > 1e7) {
+    throw InputError("sample: --nx x --ny x times must be at most 1e7 points");
+  }
   const Planner planner(read_mission(o.mission));
   const Mission& mission = planner.mission();
   const CurrentField& field = planner.field();
