@@ -34,7 +34,10 @@ class Cursor {
   }
   std::uint64_t left_in_file() const { return file_size_ > pos_ ? file_size_ - pos_ : 0; }
   void need(std::uint64_t n, const char* what) {
-    if (n > left_in_file()) damaged(std::string(what) + " runs past the end of the file");
+    if (n > left_in_file()) {
+      throw InputError(path_ + ": truncated or damaged NetCDF file: the header is cut short at byte " +
+                       std::to_string(pos_) + " (" + what + " runs past the end of the file)");
+    }
     if (pos_ + n > bytes_.size()) throw NeedMore{};
   }
   std::uint64_t get(int n, const char* what) {
@@ -153,8 +156,9 @@ HeaderCheck check_classic_header(std::string_view bytes, std::uint64_t file_size
       const std::uint64_t type = c.get(4, "a variable type");
       if (type_size(type, cdf5) == 0) c.damaged("variable type " + std::to_string(type) + " is not a NetCDF type");
       (void)c.get(count_bytes, "a variable size");
-      const std::uint64_t begin = c.get(version == 1 ? 4 : 8, "a variable offset");
-      if (begin > file_size) c.damaged("a variable's data begins at byte " + std::to_string(begin) + ", past the end");
+      // The data offset drives no allocation; a file cut short is reported after
+      // nc_open with the variable whose data is missing (File::check_classic_size).
+      (void)c.get(version == 1 ? 4 : 8, "a variable offset");
     }
   } catch (const NeedMore&) {
     return HeaderCheck::need_more;
