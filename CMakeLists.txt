@@ -11,6 +11,7 @@ option(AUVPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AUVPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(AUVPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(AUVPLAN_WITH_MPI "Build the MPI executor (Open MPI)" ON)
+option(AUVPLAN_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
 set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -39,6 +40,16 @@ if(AUVPLAN_SANITIZE)
   add_link_options(-fsanitize=${_auvplan_san})
 endif()
 
+if(AUVPLAN_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AUVPLAN_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan and UBSan; only
+  # the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -52,7 +63,11 @@ if(AUVPLAN_WITH_MPI)
 endif()
 
 add_subdirectory(src)
-add_subdirectory(apps)
+if(AUVPLAN_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+else()
+  add_subdirectory(apps)
+endif()
 
 if(AUVPLAN_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,7 @@ packages=(
   libtbb-dev libopenmpi-dev openmpi-bin
   libnetcdf-dev netcdf-bin libgeographiclib-dev
   python3 python3-matplotlib python3-numpy
+  clang libclang-rt-14-dev
 )
 
 missing=()

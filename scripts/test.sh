@@ -9,6 +9,9 @@ bash scripts/check-self-contained.sh
 cmake --preset ci
 cmake --build --preset ci
 ctest --preset ci
+# libFuzzer targets in their own clang build (build/fuzz), 60 s each by default.
+fuzz_seconds="${AUVPLAN_FUZZ_SECONDS:-60}"
+if [ "$fuzz_seconds" != 0 ]; then bash scripts/fuzz.sh "$fuzz_seconds"; fi
 
 if [ "${1:-}" = "--sanitizers" ]; then
   # Open MPI's own start-up trips both sanitizers, so the mpi-labelled tests

@@ -493,4 +493,11 @@ TEST(Hostile, LenientOptionsAreRefused) {
   EXPECT_EQ(parse_option_band("--band", "0:50"), (std::pair<double, double>{0.0, 50.0}));
 }
 
+// Found by fuzz_options: a count beyond uint64 was cast (undefined behaviour).
+TEST(Hostile, FaultInjectionCountBeyondRangeIsRefused) {
+  EXPECT_THROW((void)parse_fault_injection("hang:1e+40"), InputError);
+  EXPECT_THROW((void)parse_fault_injection("exit:2.5"), InputError);
+  EXPECT_EQ(parse_fault_injection("kill:3").after_tasks, 3u);
+}
+
 }  // namespace

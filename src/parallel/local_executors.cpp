@@ -1,6 +1,7 @@
 // The serial and the shared-memory (oneTBB) executors.
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <string>
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
@@ -240,7 +241,8 @@ FaultInjection parse_fault_injection(const std::string& text) {
   }
   if (colon == std::string::npos) throw InputError("--inject-fault '" + text + "': missing :N");
   const double n = number_after_colon("--inject-fault", text);
-  if (n < 1 || n != static_cast<double>(static_cast<std::uint64_t>(n))) {
+  // Range first: casting a double beyond uint64 is undefined (found by fuzz_options).
+  if (!(n >= 1 && n <= 1e15) || n != std::floor(n)) {
     throw InputError("--inject-fault '" + text + "': N must be a whole number >= 1");
   }
   fault.after_tasks = static_cast<std::uint64_t>(n);
