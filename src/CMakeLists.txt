@@ -14,6 +14,7 @@ add_library(auvplan_core STATIC
   field/netcdf/cf_zlevels.cpp
   field/netcdf/roms_slevels.cpp
   field/netcdf/grid_fields.cpp
+  field/netcdf_header_check.cpp
   field/roms_vertical.cpp
   profiles/dive_profiles.cpp
   traverse/edge_traverser.cpp
@@ -29,6 +30,9 @@ add_library(auvplan_core STATIC
   io/route_export.cpp
   io/slocum_format.cpp
   io/route_reader.cpp
+  io/safe_input.cpp
+  io/safe_output.cpp
+  cli/option_values.cpp
 )
 add_library(auvplan::core ALIAS auvplan_core)
 target_include_directories(auvplan_core

@@ -20,6 +20,7 @@ set(AUVPLAN_TEST_SOURCES
   test_forecast_planning.cpp
   test_route_tools.cpp
   test_geo_frame.cpp
+  test_hostile.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
@@ -44,6 +45,7 @@ add_dependencies(test_cli auvplan)
 add_dependencies(test_forecast_planning auvplan)
 add_dependencies(test_route_tools auvplan)
 add_dependencies(test_netcdf_schema auvplan)
+add_dependencies(test_hostile auvplan)
 if(AUVPLAN_WITH_MPI)
   add_dependencies(test_mpi auvplan)
 endif()

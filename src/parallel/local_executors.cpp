@@ -1,6 +1,7 @@
 // The serial and the shared-memory (oneTBB) executors.
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <string>
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
@@ -129,7 +130,8 @@ std::unique_ptr<EdgeCostExecutor> make_local_executor(const EdgeTraverser& trave
       if (config.workers < 1 || config.workers > 4096) {
         throw InputError("--workers " + std::to_string(config.workers) + ": must be 1..4096 for the threads executor");
       }
-      if (config.fault.kind == FaultInjection::Kind::hang || config.fault.kind == FaultInjection::Kind::exit_process) {
+      if (config.fault.kind == FaultInjection::Kind::hang || config.fault.kind == FaultInjection::Kind::exit_process ||
+          config.fault.kind == FaultInjection::Kind::kill_process) {
         throw InputError("--inject-fault: only 'throw' applies to the threads executor");
       }
       return std::make_unique<parallel::ThreadExecutor>(traverser, config);
@@ -232,12 +234,15 @@ FaultInjection parse_fault_injection(const std::string& text) {
     fault.kind = FaultInjection::Kind::hang;
   } else if (kind == "exit") {
     fault.kind = FaultInjection::Kind::exit_process;
+  } else if (kind == "kill") {
+    fault.kind = FaultInjection::Kind::kill_process;
   } else {
-    throw InputError("--inject-fault '" + text + "': must be throw:N, hang:N or exit:N");
+    throw InputError("--inject-fault '" + text + "': must be throw:N, hang:N, exit:N or kill:N");
   }
   if (colon == std::string::npos) throw InputError("--inject-fault '" + text + "': missing :N");
   const double n = number_after_colon("--inject-fault", text);
-  if (n < 1 || n != static_cast<double>(static_cast<std::uint64_t>(n))) {
+  // Range first: casting a double beyond uint64 is undefined (found by fuzz_options).
+  if (!(n >= 1 && n <= 1e15) || n != std::floor(n)) {
     throw InputError("--inject-fault '" + text + "': N must be a whole number >= 1");
   }
   fault.after_tasks = static_cast<std::uint64_t>(n);
