@@ -51,8 +51,10 @@ if(AUVPLAN_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps)
+include(cmake/install.cmake)
 
 if(AUVPLAN_BUILD_TESTS)
   enable_testing()

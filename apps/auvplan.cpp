@@ -16,6 +16,7 @@
 #include <memory>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "auvplan/auvplan.hpp"
 #include "field/netcdf_field.hpp"
@@ -57,13 +58,16 @@ struct PlanOptions {
   std::vector<std::string> exports;  // FORMAT:PATH
   int max_waypoints = 8;
   bool quiet = false;
+  bool progress = false;             // progress lines even when stderr is not a terminal
+  double spacing = 0.0;              // 0: the mission's grid spacing
+  int sectors = 0;                   // 0: the mission's sectors
 };
 
 // Rejects --export requests the mission cannot satisfy, before anything runs
 // or is written.
 void check_exports(bool geodetic, const std::vector<std::string>& specs) {
   for (const std::string& spec : specs) {
-    const ExportRequest r = parse_export_request(spec);
+    const ExportRequest r = parse_export_spec(spec);
     if (needs_geodetic(r.format) && !geodetic) {
       throw InputError("--export " + spec + ": format " + to_string(r.format) +
                        " needs a geodetic mission (lon/lat); cartesian missions export csv and geojson");
@@ -74,7 +78,7 @@ void check_exports(bool geodetic, const std::vector<std::string>& specs) {
 // Writes every --export of a finished plan; warnings go to stderr.
 void write_exports(const PlanResult& result, const std::vector<std::string>& specs, int max_waypoints) {
   std::vector<ExportRequest> requests;
-  for (const std::string& spec : specs) requests.push_back(parse_export_request(spec));
+  for (const std::string& spec : specs) requests.push_back(parse_export_spec(spec));
   ExportOptions options;
   options.max_waypoints = max_waypoints;
   for (const ExportRequest& r : requests) {
@@ -84,32 +88,13 @@ void write_exports(const PlanResult& result, const std::vector<std::string>& spe
   }
 }
 
-// Progress on stderr for searches longer than a second, on a terminal only.
-class TerminalProgress final : public SearchProgress {
- public:
-  void on_progress(std::uint64_t expanded, std::uint64_t nodes) override {
-    const auto now = std::chrono::steady_clock::now();
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    if (elapsed < 1.0 || (expanded < nodes && now - last_ < std::chrono::milliseconds(200))) return;
-    last_ = now;
-    std::fprintf(stderr, "\rauvplan: %llu of %llu nodes expanded, %.1f s, %.0f nodes/s   ",
-                 static_cast<unsigned long long>(expanded), static_cast<unsigned long long>(nodes), elapsed,
-                 static_cast<double>(expanded) / elapsed);
-    shown_ = true;
-  }
-  ~TerminalProgress() override {
-    if (shown_) std::fputc('\n', stderr);
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point last_{};
-  bool shown_ = false;
-};
-
-std::unique_ptr<SearchProgress> make_progress(const PlanOptions& o) {
-  if (o.quiet || !::isatty(STDERR_FILENO)) return nullptr;
-  return std::make_unique<TerminalProgress>();
+// Progress on stderr for searches longer than a second: on a terminal, or
+// everywhere with --progress.
+std::unique_ptr<ProgressReporter> make_progress(const Planner& planner, const PlanOptions& o,
+                                                std::optional<Vec2> start) {
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (o.quiet || (!terminal && !o.progress)) return nullptr;
+  return std::make_unique<ProgressReporter>(stderr, terminal, estimated_settled_nodes(planner, start));
 }
 
 // "A,B" -> two finite numbers, or InputError naming the option.
@@ -130,7 +115,8 @@ Vec2 parse_pair(const std::string& option, const std::string& text) {
 }
 
 // The replanning start and time of --from/--at, in the mission's frame and time.
-PlanRequest base_request(const Mission& mission, const PlanOptions& o) {
+PlanRequest base_request(const Planner& planner, const PlanOptions& o) {
+  const Mission& mission = planner.mission();
   PlanRequest request;
   if (!o.from.empty()) {
     const Vec2 p = parse_pair("--from", o.from);
@@ -145,12 +131,8 @@ PlanRequest base_request(const Mission& mission, const PlanOptions& o) {
     if (*request.start == mission.goal) throw InputError("--from '" + o.from + "': is the goal");
   }
   if (!o.at.empty()) {
-    if (mission.geodetic) {
-      request.depart_time = parse_iso8601_utc(o.at, "--at") - mission.geodetic->start_epoch;
-    } else {
-      const auto t = parse_pair("--at", o.at + ",0");
-      request.depart_time = t.x;
-    }
+    request.depart_time = parse_mission_time(o.at, mission_clock(mission), "--at");
+    check_in_forecast(planner, *request.depart_time, "--at " + o.at);
   }
   return request;
 }
@@ -181,23 +163,32 @@ ExecutorConfig executor_config(const PlanOptions& o) {
 template <class Sweep>
 PlanResult plan_with(const Planner& planner, const PlanOptions& o, const ExecutorConfig& config,
                      EdgeCostExecutor* executor, Sweep&& sweep, std::vector<DepartureCandidate>& candidates) {
-  const PlanRequest base = base_request(planner.mission(), o);
-  const std::unique_ptr<SearchProgress> progress = make_progress(o);
+  const PlanRequest base = base_request(planner, o);
+  const std::unique_ptr<ProgressReporter> progress = make_progress(planner, o, base.start);
   if (o.depart_window.empty()) {
     PlanRequest request = base;
     request.executor = config.level == ParallelLevel::missions ? nullptr : executor;
     request.progress = progress.get();
     return planner.plan(request);
   }
-  const std::vector<double> departures = departure_times(parse_departure_window(o.depart_window));
+  const DepartureWindow window = parse_departure_window(o.depart_window, mission_clock(planner.mission()));
+  check_in_forecast(planner, window.first, "--depart-window " + o.depart_window + ": START");
+  check_in_forecast(planner, window.last, "--depart-window " + o.depart_window + ": END");
+  const std::vector<double> departures = departure_times(window);
   PlanResult best;
   if (config.level == ParallelLevel::missions) {
     candidates = sweep(departures, best);
   } else {
-    for (double t : departures) {
+    for (std::size_t i = 0; i < departures.size(); ++i) {
+      const double t = departures[i];
       PlanRequest request = base;
       request.depart_time = t;
       request.executor = executor;
+      request.explain = false;  // explained below when no departure has a route
+      if (progress) {
+        progress->next_search("departure " + std::to_string(i + 1) + " of " + std::to_string(departures.size()));
+      }
+      request.progress = progress.get();
       PlanResult r = planner.plan(request);
       candidates.push_back({t, r.status, r.travel_time});
       if (r.status == SearchStatus::ok &&
@@ -207,15 +198,58 @@ PlanResult plan_with(const Planner& planner, const PlanOptions& o, const Executo
     }
   }
   if (best.status != SearchStatus::ok) {
-    best.mission_name = planner.mission().name;
-    best.profiles = planner.profiles();
-    best.arrival_time = best.travel_time = infeasible_time;
+    // No departure has a route: the first one's plan says why.
+    PlanRequest request = base;
+    request.depart_time = departures.front();
+    request.executor = config.level == ParallelLevel::missions ? nullptr : executor;
+    best = planner.plan(request);
   }
   return best;
 }
 
-int report_plan(const PlanOptions& o, PlanResult& result, const ExecutorConfig& config,
+// "29.25 h" for geodetic and netcdf missions (seconds), else the number.
+std::string duration_text(const Mission& mission, double t) {
+  std::ostringstream out;
+  if (mission_clock(mission).seconds_per_unit) {
+    out.setf(std::ios::fixed);
+    out.precision(2);
+    out << t / 3600.0 << " h";
+  } else {
+    out << t;
+  }
+  return out.str();
+}
+
+void print_route_line(const Mission& mission, const PlanResult& result, const char* what) {
+  const MissionClock clock = mission_clock(mission);
+  if (clock.epoch_of_zero) {
+    std::cout << what << ": " << result.legs.size() << " legs, travel " << duration_text(mission, result.travel_time)
+              << ", depart " << format_mission_time(result.depart_time, clock) << ", arrive "
+              << format_mission_time(result.arrival_time, clock) << "\n";
+  } else {
+    std::cout << what << ": " << result.legs.size() << " legs, travel time " << result.travel_time << ", departure "
+              << result.depart_time << ", arrival " << result.arrival_time << "\n";
+  }
+}
+
+void print_straight_line(const Mission& mission, const PlanResult& result) {
+  if (!result.straight) return;
+  const StraightLineTime& line = *result.straight;
+  if (!std::isfinite(line.travel_time)) {
+    std::cout << "straight line: cannot be flown (" << line.reason << "): " << line.reason_message << "\n";
+    return;
+  }
+  std::cout << "straight line: travel " << duration_text(mission, line.travel_time);
+  if (result.status == SearchStatus::ok && line.travel_time < result.travel_time) {
+    std::cout << ", faster than the route by " << duration_text(mission, result.travel_time - line.travel_time)
+              << ": the grid is too coarse for this current (try --spacing and --sectors, docs/mission-format.md)";
+  }
+  std::cout << "\n";
+}
+
+int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result, const ExecutorConfig& config,
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
+  result.straight = fly_straight_line(planner, base_request(planner, o).start, result.depart_time);
   result.stats.executor = to_string(config.kind);
   result.stats.level = to_string(config.level);
   result.stats.workers = config.kind == ExecutorKind::serial ? 1 : config.workers;
@@ -225,11 +259,13 @@ int report_plan(const PlanOptions& o, PlanResult& result, const ExecutorConfig& 
   if (result.status == SearchStatus::ok) write_exports(result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << result_json(result, candidates, cpu_seconds);
-  } else if (result.status == SearchStatus::ok) {
-    std::cout << "route found: " << result.legs.size() << " legs, travel time " << result.travel_time
-              << ", departure " << result.depart_time << ", arrival " << result.arrival_time << "\n";
   } else {
-    std::cout << "no route found\n";
+    if (result.status == SearchStatus::ok) {
+      print_route_line(planner.mission(), result, "route found");
+    } else {
+      std::cout << "no route found (" << result.reason << "): " << result.reason_message << "\n";
+    }
+    print_straight_line(planner.mission(), result);
   }
   return result.status == SearchStatus::ok ? exit_code_ok : exit_code_no_route;
 }
@@ -242,7 +278,7 @@ struct ProfilesOptions {
 struct SampleOptions {
   std::string mission;
   std::string output;
-  std::vector<double> times;
+  std::vector<std::string> times;
   std::string band;  // "TOP:BOTTOM" in m
   int nx = 60;
   int ny = 40;
@@ -268,10 +304,10 @@ int run_plan_local(const Planner& planner, const PlanOptions& o, const ExecutorC
       planner, o, config, executor.get(),
       [&](const std::vector<double>& departures, PlanResult& best) {
         const int workers = config.kind == ExecutorKind::threads ? config.workers : 1;
-        return sweep_departures_threads(planner, base_request(planner.mission(), o), departures, workers, best);
+        return sweep_departures_threads(planner, base_request(planner, o), departures, workers, best);
       },
       candidates);
-  return report_plan(o, result, config, candidates, process_cpu_seconds());
+  return report_plan(planner, o, result, config, candidates, process_cpu_seconds());
 }
 
 #ifdef AUVPLAN_HAVE_MPI
@@ -289,7 +325,7 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
     PlanResult result = plan_with(
         planner, o, config, executor.get(),
         [&](const std::vector<double>& departures, PlanResult& best) {
-          PlanRequest request = base_request(planner.mission(), o);
+          PlanRequest request = base_request(planner, o);
           auto found = executor->sweep_departures(departures, request.start);
           const int index = best_departure(found);
           if (index >= 0) {
@@ -300,7 +336,8 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
         },
         candidates);
     executor->shutdown();
-    return report_plan(o, result, config, candidates, process_cpu_seconds() + executor->worker_cpu_seconds());
+    return report_plan(planner, o, result, config, candidates,
+                       process_cpu_seconds() + executor->worker_cpu_seconds());
   } catch (const Error& e) {
     if (session.is_master()) std::cerr << "auvplan: error: " << e.what() << "\n";
     // A lost or failed worker cannot be relied on to stop: end every rank.
@@ -317,6 +354,8 @@ int run_plan(int argc, char** argv, const PlanOptions& o) {
     mission.current.files = o.current;
   }
   check_exports(mission.geodetic.has_value(), o.exports);
+  if (o.spacing > 0.0) mission.grid.spacing = o.spacing;
+  if (o.sectors > 0) mission.grid.sectors = o.sectors;
   if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
   if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
   const ExecutorConfig config = executor_config(o);
@@ -345,19 +384,6 @@ struct EvaluateCliOptions {
   bool json = false;
 };
 
-// The straight line from start to goal, cut into legs no longer than the grid
-// spacing, so each leg can take its own best profile.
-std::vector<Vec2> straight_line(const Mission& mission) {
-  const double length = norm(mission.goal - mission.start);
-  const auto legs = static_cast<int>(std::max(1.0, std::ceil(length / mission.grid.spacing - 1e-9)));
-  std::vector<Vec2> points;
-  for (int i = 0; i <= legs; ++i) {
-    const double f = static_cast<double>(i) / legs;
-    points.push_back(i == legs ? mission.goal : mission.start + f * (mission.goal - mission.start));
-  }
-  return points;
-}
-
 int run_evaluate(const EvaluateCliOptions& o) {
   if (o.straight == !o.route.empty()) throw InputError("evaluate: give either a ROUTE file or --straight");
   const Planner planner(read_mission(o.mission));
@@ -366,7 +392,7 @@ int run_evaluate(const EvaluateCliOptions& o) {
   std::vector<Vec2> waypoints;
   EvaluateOptions options;
   if (o.straight) {
-    waypoints = straight_line(mission);
+    waypoints = straight_line(mission);  // the library's, as plan's straight_travel_time
     options.source = "--straight";
   } else {
     const RouteWaypoints route = read_route(o.route);
@@ -395,18 +421,17 @@ int run_evaluate(const EvaluateCliOptions& o) {
   }
   PlanOptions as_plan;
   as_plan.at = o.at;
-  options.depart_time = base_request(mission, as_plan).depart_time;
+  options.depart_time = base_request(planner, as_plan).depart_time;
   const PlanResult result = planner.evaluate(waypoints, options);
   if (!o.output.empty()) write_file_atomically(o.output, result_xml(result));
   if (result.status == SearchStatus::ok) write_exports(result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << result_json(result);
   } else if (result.status == SearchStatus::ok) {
-    std::cout << "route flown: " << result.legs.size() << " legs, travel time " << result.travel_time << ", arrival "
-              << result.arrival_time << "\n";
+    print_route_line(mission, result, "route flown");
   } else {
-    std::cout << "leg " << result.infeasible_legs.front() + 1 << " of " << result.legs.size()
-              << " cannot be flown\n";
+    std::cout << "leg " << result.infeasible_legs.front() + 1 << " of " << result.legs.size() << " cannot be flown ("
+              << result.reason << "): " << result.reason_message << "\n";
   }
   return result.status == SearchStatus::ok ? exit_code_ok : exit_code_no_route;
 }
@@ -419,7 +444,36 @@ int run_export(const std::string& result_path, const std::vector<std::string>& s
   return exit_code_ok;
 }
 
-int run_field(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+nlohmann::json description_json(const field::NetcdfDescription& d) {
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  nlohmann::json j;
+  j["files"] = d.files;
+  j["variables"] = d.variables;
+  j["grid_type"] = d.grid_type;
+  j["nx"] = d.nx;
+  j["ny"] = d.ny;
+  j["lon_range"] = {number(d.lon_min), number(d.lon_max)};
+  j["lat_range"] = {number(d.lat_min), number(d.lat_max)};
+  j["records"] = d.records;
+  if (d.records > 0) {
+    j["time_begin_utc"] = format_iso8601_utc(d.time_begin_epoch);
+    j["time_end_utc"] = format_iso8601_utc(d.time_end_epoch);
+    j["time_begin_epoch"] = d.time_begin_epoch;
+    j["time_end_epoch"] = d.time_end_epoch;
+  } else {
+    j["time_begin_utc"] = nullptr;
+    j["time_end_utc"] = nullptr;
+  }
+  j["vertical"] = d.vertical;
+  j["levels"] = d.levels;
+  j["land_fraction"] = d.land_fraction;
+  j["surface_speed"] = {{"min", number(d.surface_speed_min)}, {"mean", number(d.surface_speed_mean)},
+                        {"max", number(d.surface_speed_max)}};
+  j["speed"] = {{"min", number(d.speed_min)}, {"mean", number(d.speed_mean)}, {"max", number(d.speed_max)}};
+  return j;
+}
+
+int run_field(const std::vector<std::string>& files, const std::vector<std::string>& overrides, bool json) {
   std::map<std::string, std::string> variables;
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
@@ -428,7 +482,12 @@ int run_field(const std::vector<std::string>& files, const std::vector<std::stri
     }
     variables[o.substr(0, eq)] = o.substr(eq + 1);
   }
-  std::cout << field::describe_netcdf(files, variables).text;
+  const field::NetcdfDescription d = field::describe_netcdf(files, variables);
+  if (json) {
+    std::cout << description_json(d).dump(2) << "\n";
+  } else {
+    std::cout << d.text;
+  }
   return exit_code_ok;
 }
 
@@ -453,7 +512,11 @@ int run_sample(const SampleOptions& o) {
   FieldSampling sampling;
   sampling.nx = o.nx;
   sampling.ny = o.ny;
-  sampling.times = o.times.empty() ? std::vector<double>{mission.start_time} : o.times;
+  sampling.times = {mission.start_time};
+  if (!o.times.empty()) {
+    sampling.times.clear();
+    for (const std::string& t : o.times) sampling.times.push_back(parse_mission_time(t, mission_clock(mission), "--times"));
+  }
   if (!o.band.empty()) std::tie(sampling.z_top, sampling.z_bottom) = parse_band(o.band);
   std::optional<LocalFrame> frame;
   if (mission.geodetic) frame.emplace(mission.geodetic->origin.lon, mission.geodetic->origin.lat);
@@ -466,6 +529,52 @@ int run_sample(const SampleOptions& o) {
   return exit_code_ok;
 }
 
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The first argument that is not an option must name a subcommand.
+std::optional<std::string> unknown_subcommand(int argc, char** argv, const CLI::App& app) {
+  if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+  const std::string word = argv[1];
+  std::string best;
+  std::size_t best_distance = 1000;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == word) return std::nullopt;
+    const std::size_t d = edit_distance(word, sub->get_name());
+    if (d < best_distance && !sub->get_group().empty()) {
+      best_distance = d;
+      best = sub->get_name();
+    }
+  }
+  std::string message = "unknown subcommand '" + word + "'";
+  if (best_distance <= std::max<std::size_t>(2, word.size() / 3)) message += "; did you mean '" + best + "'?";
+  message += " (auvplan --help lists them)";
+  return message;
+}
+
+void print_formats() {
+  std::cout << "Export formats (--export FORMAT:PATH, or PATH with the extension shown):\n";
+  for (const auto& [name, text] : export_format_descriptions()) std::printf("  %-8s %s\n", name.c_str(), text.c_str());
+  std::cout << "Route files evaluate reads (told by content, else by extension):\n"
+               "  result XML (plan -o), GPX, KML, CF-NetCDF trajectory (.nc), GeoJSON, CSV, Slocum goto_list .ma\n"
+               "Times (--at, --depart-window START:END:STEP, sample --times):\n"
+               "  ISO 8601 UTC (2016-02-02T12:00Z), a duration from the mission's time 0 (90s, 30min, 6h, 2d),\n"
+               "  or a plain number in the mission's time unit (seconds for geodetic and netcdf missions)\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -473,7 +582,10 @@ int main(int argc, char** argv) {
                "Exit codes: 0 route found, 1 internal error, 2 invalid input, 3 no route,\n"
                "4 output not written, 5 parallel worker failed."};
   app.set_version_flag("--version", std::string("auvplan ") + auvplan::version_string);
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  app.option_defaults()->always_capture_default();
+  bool show_formats = false;
+  app.add_flag("--formats", show_formats, "List the export formats, the route formats and the time syntax");
 
   PlanOptions plan;
   CLI::App* plan_cmd = app.add_subcommand("plan", "Plan the time-optimal route of a mission");
@@ -502,14 +614,23 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"batch", "window"}));
   plan_cmd->add_option("--idle", plan.idle, "Idle MPI workers: busy (blocking receive) | sleep:MS (probe, sleep MS ms)");
   plan_cmd->add_option("--depart-window", plan.depart_window,
-                       "T0:T1:DT: plan every departure T0, T0+DT, ... <= T1 (time units); keep the least travel time");
+                       "START:END:STEP: plan every departure START, START+STEP, ... <= END and keep the least travel "
+                       "time; each an ISO UTC time, a duration (90s, 30min, 6h, 2d) or a number in the mission's "
+                       "time unit (s for geodetic and netcdf missions)");
   plan_cmd->add_option("--worker-timeout", plan.worker_timeout_s, "Seconds without an answer before a worker is lost");
   plan_cmd->add_option("--from", plan.from, "Replan from here: LON,LAT (geodetic missions) or X,Y");
-  plan_cmd->add_option("--at", plan.at, "Replan departing at this time: ISO 8601 UTC (geodetic) or mission time units");
+  plan_cmd->add_option("--at", plan.at,
+                       "Replan departing at this time: ISO 8601 UTC, a duration from the mission's time 0 (6h) or a "
+                       "number in the mission's time unit; must lie in the forecast");
   plan_cmd->add_option("--current", plan.current, "Replan with these newer forecast files (netcdf missions)");
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress display on stderr");
+  plan_cmd->add_flag("--progress", plan.progress, "Progress lines on stderr even when it is not a terminal");
+  plan_cmd->add_option("--spacing", plan.spacing, "Override the mission's grid spacing (length units; m for geodetic)")
+      ->check(CLI::PositiveNumber);
+  plan_cmd->add_option("--sectors", plan.sectors, "Override the mission's grid sectors (1..4)")->check(CLI::Range(1, 4));
   plan_cmd->add_option("--export", plan.exports,
-                       "FORMAT:PATH, repeatable: goto, yo, kml, geojson, gpx, csv, netcdf (docs/exports.md)");
+                       "FORMAT:PATH or PATH.EXT, repeatable: goto, yo, kml, geojson, gpx, csv, netcdf "
+                       "(auvplan --formats, docs/exports.md)");
   plan_cmd->add_option("--max-waypoints", plan.max_waypoints, "Most waypoints per Slocum goto file")
       ->check(CLI::Range(1, 1000));
   plan_cmd->add_option("--inject-fault", plan.inject_fault, "Test only: throw:N | hang:N | exit:N in worker 1 after N tasks")
@@ -519,13 +640,16 @@ int main(int argc, char** argv) {
   CLI::App* evaluate_cmd =
       app.add_subcommand("evaluate", "Re-simulate a given route under the mission's current (compare routes)");
   evaluate_cmd->add_option("mission", evaluate.mission, "Mission XML file")->required();
-  evaluate_cmd->add_option("route", evaluate.route, "Route: result XML, GeoJSON, CSV or Slocum goto_l .ma file");
+  evaluate_cmd->add_option("route", evaluate.route,
+                           "Route: result XML, GPX, KML, CF-NetCDF trajectory, GeoJSON, CSV or Slocum goto_l .ma file");
   evaluate_cmd->add_flag("--straight", evaluate.straight, "Evaluate the straight line from start to goal");
   evaluate_cmd->add_option("--profile", evaluate.profile, "Fly every leg on this band CLIMB:DIVE (m) instead of the best");
-  evaluate_cmd->add_option("--at", evaluate.at, "Departure time: ISO 8601 UTC (geodetic) or mission time units");
+  evaluate_cmd->add_option("--at", evaluate.at,
+                           "Departure time: ISO 8601 UTC, a duration from the mission's time 0 or a number in the "
+                           "mission's time unit");
   evaluate_cmd->add_option("-o,--output", evaluate.output, "Write the evaluated route to this result XML file");
   evaluate_cmd->add_flag("--json", evaluate.json, "Print the JSON summary on stdout");
-  evaluate_cmd->add_option("--export", evaluate.exports, "FORMAT:PATH, repeatable (as for plan)");
+  evaluate_cmd->add_option("--export", evaluate.exports, "FORMAT:PATH or PATH.EXT, repeatable (as for plan)");
   evaluate_cmd->add_option("--max-waypoints", evaluate.max_waypoints, "Most waypoints per Slocum goto file")
       ->check(CLI::Range(1, 1000));
 
@@ -534,7 +658,8 @@ int main(int argc, char** argv) {
   int export_max_waypoints = 8;
   CLI::App* export_cmd = app.add_subcommand("export", "Export a result XML to pilot formats");
   export_cmd->add_option("result", export_result, "Result XML written by plan or evaluate -o")->required();
-  export_cmd->add_option("exports", export_specs, "FORMAT:PATH ... (goto, yo, kml, geojson, gpx, csv, netcdf)")
+  export_cmd->add_option("exports", export_specs,
+                         "FORMAT:PATH or PATH.EXT ... (goto, yo, kml, geojson, gpx, csv, netcdf)")
       ->required();
   export_cmd->add_option("--max-waypoints", export_max_waypoints, "Most waypoints per Slocum goto file")
       ->check(CLI::Range(1, 1000));
@@ -544,6 +669,8 @@ int main(int argc, char** argv) {
   CLI::App* field_cmd = app.add_subcommand("field", "Describe ocean forecast files (NetCDF) for a pilot");
   field_cmd->add_option("files", field_files, "NetCDF files of one forecast (joined along time)")->required();
   field_cmd->add_option("--variable", field_variables, "ROLE=NAME override, repeatable (roles: u v lon lat x y depth time mask angle h zeta)");
+  bool field_json = false;
+  field_cmd->add_flag("--json", field_json, "Print the description as JSON");
 
   CLI::App* noop_cmd = app.add_subcommand("mpi-noop", "Start, initialise MPI and exit (MPI launch overhead alone)");
 
@@ -556,13 +683,25 @@ int main(int argc, char** argv) {
   CLI::App* sample_cmd = app.add_subcommand("sample", "Sample the mission's current field on a lattice (JSON, for plots)");
   sample_cmd->add_option("mission", sample.mission, "Mission XML file")->required();
   sample_cmd->add_option("-o,--output", sample.output, "Write JSON here instead of stdout");
-  sample_cmd->add_option("--times", sample.times, "Times to sample (time units), comma separated")->delimiter(',');
+  sample_cmd->add_option("--times", sample.times,
+                         "Times to sample, comma separated: ISO UTC, durations (6h) or numbers in the mission's time "
+                         "unit (default: the start time)")
+      ->delimiter(',');
   sample_cmd->add_option("--band", sample.band, "Depth band TOP:BOTTOM in m (default 0:0, the surface)");
   sample_cmd->add_option("--nx", sample.nx, "Lattice points in x")->check(CLI::Range(2, 2000));
   sample_cmd->add_option("--ny", sample.ny, "Lattice points in y")->check(CLI::Range(2, 2000));
 
+  if (const auto unknown = unknown_subcommand(argc, argv, app)) {
+    std::cerr << "auvplan: error: " << *unknown << "\n";
+    return exit_code(ErrorCode::invalid_input);
+  }
   try {
     app.parse(argc, argv);
+    if (show_formats) {
+      print_formats();
+      return exit_code_ok;
+    }
+    if (app.get_subcommands().empty()) throw CLI::RequiredError("A subcommand (plan, evaluate, export, field, profiles, sample)");
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
@@ -582,7 +721,7 @@ int main(int argc, char** argv) {
     if (profiles_cmd->parsed()) return run_profiles(profiles);
     if (evaluate_cmd->parsed()) return run_evaluate(evaluate);
     if (export_cmd->parsed()) return run_export(export_result, export_specs, export_max_waypoints);
-    if (field_cmd->parsed()) return run_field(field_files, field_variables);
+    if (field_cmd->parsed()) return run_field(field_files, field_variables, field_json);
     if (sample_cmd->parsed()) return run_sample(sample);
   } catch (const Error& e) {
     std::cerr << "auvplan: error: " << e.what() << "\n";

@@ -5,6 +5,7 @@ add_library(auvplan_core STATIC
   field/netcdf_field.cpp
   field/netcdf_reader.cpp
   field/roms_vertical.cpp
+  field/forecast_paths.cpp
   profiles/dive_profiles.cpp
   traverse/edge_traverser.cpp
   grid/grid.cpp
@@ -19,18 +20,25 @@ add_library(auvplan_core STATIC
   io/route_export.cpp
   io/slocum_format.cpp
   io/route_reader.cpp
+  io/route_formats.cpp
+  io/export_naming.cpp
+  times/time_syntax.cpp
+  diagnose/no_route.cpp
+  progress/progress.cpp
 )
 add_library(auvplan::core ALIAS auvplan_core)
 target_include_directories(auvplan_core
   PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}
     ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(auvplan_core
   PUBLIC Threads::Threads
-  PRIVATE TBB::tbb netCDF::netcdf ${GeographicLib_LIBRARIES} auvplan_warnings pugixml::pugixml nlohmann_json::nlohmann_json)
+  PRIVATE TBB::tbb netCDF::netcdf ${GeographicLib_LIBRARIES} $<BUILD_INTERFACE:auvplan_warnings> pugixml::pugixml
+          nlohmann_json::nlohmann_json)
 target_compile_features(auvplan_core PUBLIC cxx_std_20)
 
 # The MPI executor is a library of its own, so only programs that run under

@@ -19,6 +19,8 @@ set(AUVPLAN_TEST_SOURCES
   test_forecast_planning.cpp
   test_route_tools.cpp
   test_geo_frame.cpp
+  test_times.cpp
+  test_diagnose.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
@@ -45,3 +47,9 @@ add_dependencies(test_route_tools auvplan)
 if(AUVPLAN_WITH_MPI)
   add_dependencies(test_mpi auvplan)
 endif()
+
+# cmake --install into a temporary prefix and a program built against it.
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${PROJECT_BINARY_DIR} -D SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 300)

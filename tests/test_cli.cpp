@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <netcdf.h>
 #include <nlohmann/json.hpp>
 
 #include "auvplan/auvplan.hpp"
@@ -366,3 +367,307 @@ TEST(BadInputCatalogue, OtherSubcommandsRejectBadMissionsToo) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------- a pilot's first hour
+
+namespace {
+
+const std::string lofoten = source_path("examples/lofoten-roms.xml");
+const std::string nordic = source_path("examples/data/Nordic_subset.nc");
+
+nlohmann::json json_of(const CliRun& r) {
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not JSON: " << e.what() << "\n" << describe(r);
+    return {};
+  }
+}
+
+// A CMEMS-style CF file: 1-D lon/lat, two depths, three records 12 h apart from
+// 2016-02-02T12Z, uo 0.2 m/s east; no mask: land is NaN, a block of columns in
+// the middle of the eastern half.
+void write_cmems_like(const std::string& path) {
+  int id = -1;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &id), NC_NOERR);
+  const std::size_t nt = 3, nz = 2, ny = 12, nx = 16;
+  int dt, dz, dy, dx;
+  nc_def_dim(id, "time", nt, &dt);
+  nc_def_dim(id, "depth", nz, &dz);
+  nc_def_dim(id, "latitude", ny, &dy);
+  nc_def_dim(id, "longitude", nx, &dx);
+  const auto var = [&](const char* name, std::vector<int> dims, std::vector<std::pair<const char*, std::string>> atts) {
+    int v = -1;
+    nc_def_var(id, name, NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &v);
+    for (const auto& [k, t] : atts) nc_put_att_text(id, v, k, t.size(), t.c_str());
+    return v;
+  };
+  const int vt = var("time", {dt}, {{"standard_name", "time"}, {"units", "hours since 2016-02-02 12:00:00"}});
+  const int vz = var("depth", {dz}, {{"standard_name", "depth"}, {"units", "m"}, {"positive", "down"}});
+  const int vy = var("latitude", {dy}, {{"standard_name", "latitude"}, {"units", "degrees_north"}});
+  const int vx = var("longitude", {dx}, {{"standard_name", "longitude"}, {"units", "degrees_east"}});
+  const int vu = var("uo", {dt, dz, dy, dx}, {{"standard_name", "eastward_sea_water_velocity"}, {"units", "m s-1"}});
+  const int vv = var("vo", {dt, dz, dy, dx}, {{"standard_name", "northward_sea_water_velocity"}, {"units", "m s-1"}});
+  nc_enddef(id);
+  const std::vector<double> t{0.0, 12.0, 24.0}, z{0.0, 100.0};
+  std::vector<double> lat(ny), lon(nx);
+  for (std::size_t j = 0; j < ny; ++j) lat[j] = 60.0 + 0.05 * static_cast<double>(j);
+  for (std::size_t i = 0; i < nx; ++i) lon[i] = 5.0 + 0.1 * static_cast<double>(i);
+  std::vector<double> u(nt * nz * ny * nx, 0.2), v(nt * nz * ny * nx, 0.0);
+  for (std::size_t k = 0; k < nt * nz; ++k) {
+    for (std::size_t j = 0; j < ny; ++j) {
+      for (std::size_t i = 10; i < 13; ++i) u[(k * ny + j) * nx + i] = v[(k * ny + j) * nx + i] = NAN;
+    }
+  }
+  nc_put_var_double(id, vt, t.data());
+  nc_put_var_double(id, vz, z.data());
+  nc_put_var_double(id, vy, lat.data());
+  nc_put_var_double(id, vx, lon.data());
+  nc_put_var_double(id, vu, u.data());
+  nc_put_var_double(id, vv, v.data());
+  ASSERT_EQ(nc_close(id), NC_NOERR);
+}
+
+std::string cmems_mission(const std::string& file, const std::string& goal_lon) {
+  return R"(<mission name="cmems">
+  <region lon_min="5.1" lon_max="6.4" lat_min="60.1" lat_max="60.5"/>
+  <start lon="5.3" lat="60.3" time="2016-02-02T12:00:00Z"/>
+  <goal lon=")" + goal_lon + R"(" lat="60.3"/>
+  <grid sectors="2" spacing="2000"/>
+  <vehicle speed="0.5"/>
+  <current model="netcdf"><file path=")" + file + R"("/></current>
+</mission>)";
+}
+
+}  // namespace
+
+TEST(CliReasons, NoRouteSaysWhyInTextJsonAndXml) {
+  const TempDir dir;
+  const std::string out = dir.file("r.xml");
+  const CliRun r = run_cli({"plan", no_route_mission, "--json", "-o", out});
+  ASSERT_EQ(r.code, 3) << describe(r);
+  const nlohmann::json j = json_of(r);
+  EXPECT_EQ(j.at("reason"), "current_too_strong");
+  EXPECT_TRUE(contains(j.at("reason_message").get<std::string>(), "vehicle")) << j.dump();
+  EXPECT_TRUE(j.at("straight_travel_time").is_null());
+  EXPECT_EQ(j.at("straight_reason"), "current_too_strong");
+  const std::string xml = read_text(out);
+  EXPECT_TRUE(contains(xml, "reason=\"current_too_strong\"")) << xml;
+  EXPECT_EQ(auvplan::read_result_xml(out).reason, "current_too_strong");
+
+  const CliRun text = run_cli({"plan", no_route_mission});
+  EXPECT_EQ(text.code, 3);
+  EXPECT_TRUE(contains(text.out, "no route found (current_too_strong): ")) << text.out;
+  EXPECT_TRUE(contains(text.out, "straight line: cannot be flown (current_too_strong)")) << text.out;
+}
+
+TEST(CliReasons, ForecastEndsNamesTheEndAndTheEarliestArrival) {
+  const CliRun r = run_cli({"plan", lofoten, "--at", "2016-02-04T11:00Z", "--json", "-q"});
+  ASSERT_EQ(r.code, 3) << describe(r);
+  const nlohmann::json j = json_of(r);
+  EXPECT_EQ(j.at("reason"), "forecast_ends");
+  const std::string m = j.at("reason_message");
+  EXPECT_TRUE(contains(m, "the forecast ends at 2016-02-04T12:00Z")) << m;
+  EXPECT_TRUE(contains(m, "earliest possible arrival is 2016-02-")) << m;
+}
+
+TEST(CliReasons, AtOutsideTheForecastExitsTwoNamingBothRanges) {
+  for (const std::string at : {"2016-02-10T00:00Z", "2016-02-01T00:00Z", "-1h"}) {
+    const CliRun r = run_cli({"plan", lofoten, "--from", "13.4,67.0", "--at", at, "--json", "-q"});
+    ASSERT_EQ(r.code, 2) << at << "\n" << describe(r);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_TRUE(contains(r.err, "--at " + at)) << r.err;
+    EXPECT_TRUE(contains(r.err, "outside the forecast, which covers 2016-02-02T12:00Z")) << r.err;
+    EXPECT_TRUE(contains(r.err, "2016-02-04T12:00Z")) << r.err;
+  }
+}
+
+TEST(CliReasons, InfeasibleLegsHaveNoFakeTimes) {
+  const TempDir dir;
+  const std::string out = dir.file("straight.xml");
+  const CliRun r = run_cli({"evaluate", lofoten, "--straight", "--at", "2016-02-04T06:00Z", "--json", "-o", out});
+  ASSERT_EQ(r.code, 3) << describe(r);
+  const nlohmann::json j = json_of(r);
+  EXPECT_EQ(j.at("reason"), "forecast_ends");
+  bool saw_null = false;
+  for (const auto& leg : j.at("legs")) {
+    if (leg.at("arrive").is_null()) {
+      saw_null = true;
+      EXPECT_TRUE(leg.at("arrive_utc").is_null()) << leg.dump();
+    } else {
+      EXPECT_TRUE(contains(leg.at("arrive_utc").get<std::string>(), "2016-02-0")) << leg.dump();
+    }
+  }
+  EXPECT_TRUE(saw_null);
+  const std::string xml = read_text(out);
+  EXPECT_FALSE(contains(xml, "\"inf\"")) << xml;
+  EXPECT_FALSE(contains(xml, "292278994")) << xml;
+  const CliRun text = run_cli({"evaluate", lofoten, "--straight", "--at", "2016-02-04T06:00Z"});
+  EXPECT_EQ(text.code, 3);
+  EXPECT_TRUE(contains(text.out, "cannot be flown (forecast_ends): the forecast ends at 2016-02-04T12:00Z")) << text.out;
+}
+
+TEST(CliTimes, OneSyntaxForEveryTimeOption) {
+  // --at as a duration from the start, and as ISO: the same departure.
+  const CliRun a = run_cli({"plan", lofoten, "--at", "6h", "--json", "-q"});
+  const CliRun b = run_cli({"plan", lofoten, "--at", "2016-02-02T18:00Z", "--json", "-q"});
+  ASSERT_EQ(a.code, 0) << describe(a);
+  ASSERT_EQ(b.code, 0) << describe(b);
+  EXPECT_EQ(json_of(a).at("depart_time"), 21600.0);
+  EXPECT_EQ(json_of(a).at("travel_time"), json_of(b).at("travel_time"));
+  // sample --times in every form.
+  const CliRun s = run_cli({"sample", lofoten, "--times", "0,90s,6h,2016-02-03T12:00Z", "--nx", "2", "--ny", "2"});
+  ASSERT_EQ(s.code, 0) << describe(s);
+  EXPECT_EQ(json_of(s).at("times"), nlohmann::json({0.0, 90.0, 21600.0, 86400.0}));
+  // Units on an analytic mission are refused with the reason.
+  const CliRun units = run_cli({"plan", example, "--depart-window", "0:2h:1h"});
+  EXPECT_EQ(units.code, 2) << describe(units);
+  EXPECT_TRUE(contains(units.err, "not the second")) << units.err;
+  const CliRun plain = run_cli({"plan", example, "--depart-window", "0:2:1", "--json"});
+  ASSERT_EQ(plain.code, 0) << describe(plain);
+  EXPECT_EQ(json_of(plain).at("departure_sweep").size(), 3u);
+}
+
+TEST(CliTimes, GeodeticTextIsInHoursAndUtc) {
+  const CliRun r = run_cli({"plan", lofoten, "-q"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json j = json_of(run_cli({"plan", lofoten, "--json", "-q"}));
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "travel %.2f h, depart 2016-02-02T12:00Z, arrive ",
+                j.at("travel_time").get<double>() / 3600.0);
+  EXPECT_TRUE(contains(r.out, expected)) << r.out << "\nexpected: " << expected;
+  EXPECT_TRUE(contains(r.out, "straight line: ")) << r.out;
+}
+
+TEST(CliStraightLine, PlanReportsWhatEvaluateStraightFlies) {
+  const nlohmann::json plan = json_of(run_cli({"plan", example, "--json"}));
+  const nlohmann::json line = json_of(run_cli({"evaluate", example, "--straight", "--json"}));
+  ASSERT_TRUE(plan.contains("straight_travel_time")) << plan.dump();
+  if (line.at("status") == "ok") {
+    EXPECT_EQ(plan.at("straight_travel_time"), line.at("travel_time"));
+  } else {
+    EXPECT_TRUE(plan.at("straight_travel_time").is_null());
+    EXPECT_EQ(plan.at("straight_reason"), line.at("reason"));
+  }
+}
+
+TEST(CliGrid, SpacingAndSectorsOverrideTheMission) {
+  const nlohmann::json base = json_of(run_cli({"plan", example, "--json"}));
+  const nlohmann::json fine = json_of(run_cli({"plan", example, "--json", "--spacing", "0.2", "--sectors", "2"}));
+  ASSERT_EQ(fine.at("status"), "ok") << fine.dump();
+  EXPECT_GT(fine.at("stats").at("grid_nodes").get<double>(), base.at("stats").at("grid_nodes").get<double>());
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"plan", example, "--sectors", "5"},
+                                               std::vector<std::string>{"plan", example, "--spacing", "-1"},
+                                               std::vector<std::string>{"plan", example, "--spacing", "x"}}) {
+    const CliRun r = run_cli(args);
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_TRUE(contains(r.err, args[2])) << r.err;
+  }
+}
+
+TEST(CliExports, EvaluateReadsEveryGeodeticExportByContent) {
+  const TempDir dir;
+  const CliRun plan = run_cli({"plan", lofoten, "--json", "-q", "--export", dir.file("route.gpx"), "--export",
+                               dir.file("route.kml"), "--export", "netcdf:" + dir.file("route.nc"), "--export",
+                               dir.file("route.geojson")});
+  ASSERT_EQ(plan.code, 0) << describe(plan);
+  const double planned = json_of(plan).at("travel_time");
+  for (const std::string name : {"route.gpx", "route.kml", "route.nc", "route.geojson"}) {
+    // Renamed without its extension: the content tells the format.
+    const std::string renamed = dir.file(name + ".route");
+    fs::copy_file(dir.file(name), renamed);
+    for (const std::string& path : {dir.file(name), renamed}) {
+      const CliRun r = run_cli({"evaluate", lofoten, path, "--json"});
+      ASSERT_EQ(r.code, 0) << path << "\n" << describe(r);
+      EXPECT_NEAR(json_of(r).at("travel_time").get<double>(), planned, 1e-6 * planned) << path;
+    }
+  }
+  // A mission file is no route: the message names what was expected.
+  const CliRun wrong = run_cli({"evaluate", lofoten, lofoten});
+  EXPECT_EQ(wrong.code, 2) << describe(wrong);
+  EXPECT_TRUE(contains(wrong.err, "root element is <mission>")) << wrong.err;
+  EXPECT_TRUE(contains(wrong.err, "GPX")) << wrong.err;
+  // A forecast file is NetCDF but no trajectory.
+  const CliRun forecast = run_cli({"evaluate", lofoten, nordic});
+  EXPECT_EQ(forecast.code, 2) << describe(forecast);
+  EXPECT_TRUE(contains(forecast.err, "CF trajectory")) << forecast.err;
+}
+
+TEST(CliExports, FormatFromTheExtensionAndFormatsList) {
+  const TempDir dir;
+  const CliRun bad = run_cli({"plan", lofoten, "-q", "--export", dir.file("route.txt")});
+  EXPECT_EQ(bad.code, 2) << describe(bad);
+  EXPECT_TRUE(contains(bad.err, "FORMAT:PATH")) << bad.err;
+  EXPECT_TRUE(dir.entries().empty());
+  const CliRun formats = run_cli({"--formats"});
+  ASSERT_EQ(formats.code, 0) << describe(formats);
+  for (const char* word : {"goto", "yo", "kml", "geojson", "gpx", "csv", "netcdf", "ISO 8601", "30min"}) {
+    EXPECT_TRUE(contains(formats.out, word)) << word << "\n" << formats.out;
+  }
+}
+
+TEST(CliArguments, UnknownSubcommandIsNamedWithASuggestion) {
+  const CliRun r = run_cli({"plna", example});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "unknown subcommand 'plna'; did you mean 'plan'?")) << r.err;
+  const CliRun far = run_cli({"frobnicate"});
+  EXPECT_EQ(far.code, 2);
+  EXPECT_TRUE(contains(far.err, "unknown subcommand 'frobnicate'")) << far.err;
+  EXPECT_FALSE(contains(far.err, "did you mean")) << far.err;
+}
+
+TEST(CliArguments, HelpShowsDefaults) {
+  const CliRun r = run_cli({"plan", "--help"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "FLOAT=300")) << r.out;   // --worker-timeout
+  EXPECT_TRUE(contains(r.out, "}=serial")) << r.out;    // --executor
+  EXPECT_TRUE(contains(r.out, "--spacing")) << r.out;
+}
+
+TEST(CliField, JsonDescribesTheForecast) {
+  const CliRun r = run_cli({"field", nordic, "--json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json j = json_of(r);
+  EXPECT_EQ(j.at("records"), 3);
+  EXPECT_EQ(j.at("time_begin_utc"), "2016-02-02T12:00:00Z");
+  EXPECT_EQ(j.at("time_end_utc"), "2016-02-04T12:00:00Z");
+  EXPECT_EQ(j.at("nx"), 31);
+  EXPECT_EQ(j.at("ny"), 21);
+  EXPECT_GT(j.at("land_fraction").get<double>(), 0.1);
+  EXPECT_TRUE(j.at("variables").contains("u"));
+}
+
+TEST(CliField, NanCellsOfCmemsFilesAreLand) {
+  const TempDir dir;
+  const std::string file = dir.file("cmems.nc");
+  write_cmems_like(file);
+  const CliRun text = run_cli({"field", file});
+  ASSERT_EQ(text.code, 0) << describe(text);
+  // 3 of 16 columns are NaN: 18.75 % of the nodes.
+  EXPECT_TRUE(contains(text.out, "Land: 18.8 % of nodes (cells without data")) << text.out;
+  EXPECT_FALSE(contains(text.out, "water without data")) << text.out;
+  const nlohmann::json j = json_of(run_cli({"field", file, "--json"}));
+  EXPECT_DOUBLE_EQ(j.at("land_fraction").get<double>(), 3.0 / 16.0);
+
+  // The sample marks the NaN columns as land; the plan's reasons call them land.
+  const std::string mission = dir.file("cmems.xml");
+  std::ofstream(mission) << cmems_mission(file, "6.3");
+  const CliRun sample = run_cli({"sample", mission, "--nx", "14", "--ny", "2"});
+  ASSERT_EQ(sample.code, 0) << describe(sample);
+  const nlohmann::json s = json_of(sample);
+  ASSERT_EQ(s.at("land").size(), 28u);
+  for (std::size_t k = 0; k < 28; ++k) {
+    const double lon = s.at("lon")[k];
+    const bool in_nan_block = lon > 6.05 && lon < 6.15;  // well inside columns 10..12 (lon 6.0 .. 6.2)
+    if (in_nan_block) {
+      EXPECT_TRUE(s.at("land")[k].get<bool>()) << lon;
+    }
+    if (!s.at("land")[k].get<bool>()) {
+      EXPECT_FALSE(s.at("u")[0][k].is_null()) << lon;
+    }
+  }
+  const CliRun plan = run_cli({"plan", mission, "--json", "-q"});
+  ASSERT_EQ(plan.code, 3) << describe(plan);
+  EXPECT_EQ(json_of(plan).at("reason"), "land") << plan.out;
+  EXPECT_EQ(json_of(plan).at("straight_reason"), "land") << plan.out;
+}

@@ -2,6 +2,7 @@
 // currents. The umbrella header of the public API.
 #pragma once
 
+#include "auvplan/diagnose.hpp"
 #include "auvplan/error.hpp"
 #include "auvplan/export.hpp"
 #include "auvplan/field.hpp"
@@ -11,6 +12,8 @@
 #include "auvplan/mission.hpp"
 #include "auvplan/planner.hpp"
 #include "auvplan/profiles.hpp"
+#include "auvplan/progress.hpp"
 #include "auvplan/search.hpp"
+#include "auvplan/times.hpp"
 #include "auvplan/traverse.hpp"
 #include "auvplan/version.hpp"

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,14 @@ struct ExportRequest {
 };
 /// Parses "FORMAT:PATH" (split at the first ':'). Throws InputError naming `option`.
 [[nodiscard]] ExportRequest parse_export_request(const std::string& spec, const std::string& option = "--export");
+/// The format a file name implies: .kml, .gpx, .geojson/.json, .csv, .nc, and
+/// goto_lNN.ma / yoNN.ma (a folder or other names: nullopt).
+[[nodiscard]] std::optional<ExportFormat> export_format_for_path(const std::string& path);
+/// "FORMAT:PATH", or a PATH whose extension names the format ("route.kml").
+/// Throws InputError naming `option` when neither applies.
+[[nodiscard]] ExportRequest parse_export_spec(const std::string& spec, const std::string& option = "--export");
+/// Every export format with a one-line description (for `auvplan --formats`).
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> export_format_descriptions();
 
 /// Writes the route of `result` in `format` to `path` and returns the files
 /// written, in order. goto and yo take a folder or a first file name (see
@@ -96,14 +105,16 @@ struct RouteWaypoints {
   std::vector<int> profiles;         // per leg (points - 1) when the file has them, else empty
   std::vector<DiveProfile> depths;   // per leg climb_to / dive_to when the file has them, else empty
   bool includes_start = true;        // false: a goto_list without the "# auvplan start:" line; points are targets
-  std::string format;                // "result_xml", "geojson", "csv", "goto_list"
+  std::string format;                // "result_xml", "geojson", "csv", "goto_list", "gpx", "kml", "netcdf"
   std::vector<std::size_t> lines;    // source line of each point (1-based), for messages
   [[nodiscard]] std::size_t size() const noexcept { return geodetic ? lonlat.size() : xy.size(); }
 };
 
 /// Reads a route: a result XML, a GeoJSON (the first LineString), a CSV (the
-/// csv export, "lon,lat", "x,y", or headerless lon,lat) or a Slocum goto_list
-/// .ma file; the format comes from the extension, else from the content.
+/// csv export, "lon,lat", "x,y", or headerless lon,lat), a Slocum goto_list
+/// .ma file, or the GPX, KML and CF-NetCDF trajectory exports. NetCDF, GPX,
+/// KML and result XML are told by content; the text formats by extension,
+/// else by content.
 /// Throws InputError naming the file and, for text formats, the line.
 [[nodiscard]] RouteWaypoints read_route(const std::string& path);
 

@@ -53,6 +53,14 @@ struct GeoReference {
   [[nodiscard]] LocalFrame frame() const { return LocalFrame(origin.lon, origin.lat); }
 };
 
+/// The straight line from start to goal flown by Planner::evaluate, reported
+/// beside a planned route so a user sees when the route is not the better one.
+struct StraightLineTime {
+  double travel_time = 0.0;    // time units; infinity when the line cannot be flown
+  std::string reason;          // infeasible: a code of diagnose.hpp
+  std::string reason_message;
+};
+
 struct PlanResult {
   SearchStatus status = SearchStatus::no_route;
   std::optional<GeoReference> geo;  // set for geodetic missions: positions are frame metres, times seconds
@@ -67,6 +75,11 @@ struct PlanResult {
   /// Evaluations only: the first leg that cannot be flown (its arrive and those
   /// after it are infinite); empty when every leg is feasible.
   std::vector<std::size_t> infeasible_legs;
+  /// Why there is no route (status no_route): a code of diagnose.hpp
+  /// ("forecast_ends", "land", ...) and a message; empty when there is a route.
+  std::string reason;
+  std::string reason_message;
+  std::optional<StraightLineTime> straight;  // set by fly_straight_line (diagnose.hpp) when asked for
 };
 
 /// The points a route passes: the first leg's start, then every leg's end
@@ -87,6 +100,7 @@ struct PlanRequest {
   std::optional<Vec2> start;          // overrides the mission's start position (length units)
   EdgeCostExecutor* executor = nullptr;  // null: a serial executor of the planner's own
   SearchProgress* progress = nullptr;    // told how far the search has got
+  bool explain = true;                   // no route: find the reason (diagnose.hpp; a second search)
 };
 
 class Planner {
@@ -124,7 +138,7 @@ struct DepartureWindow {
   double last = 0.0;
   double step = 1.0;  // > 0
 };
-/// Parses "T0:T1:DT" (time units). Throws InputError.
+/// Parses "T0:T1:DT" in plain mission time units (times.hpp has the full syntax). Throws InputError.
 [[nodiscard]] DepartureWindow parse_departure_window(const std::string& text);
 /// The departure times of a window (at most 100000).
 [[nodiscard]] std::vector<double> departure_times(const DepartureWindow& window);
@@ -149,6 +163,11 @@ struct DepartureCandidate {
 /// The profiles a mission uses: Table I from its <dive_profiles>, or one band
 /// spanning the field's depth range when it has none.
 [[nodiscard]] std::vector<DiveProfile> mission_profiles(const Mission& mission, const CurrentField& field);
+
+/// The straight line from the mission's start (or `start`) to its goal, cut
+/// into legs no longer than the grid spacing so each leg can take its own best
+/// profile: the waypoints `auvplan evaluate --straight` flies with evaluate().
+[[nodiscard]] std::vector<Vec2> straight_line(const Mission& mission, std::optional<Vec2> start = std::nullopt);
 
 /// Re-simulates a route with fixed profiles, one per leg (profiles[i] is used from
 /// positions[i] to positions[i+1]): the arrival time at each position when leaving

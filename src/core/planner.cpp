@@ -9,7 +9,9 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include "auvplan/diagnose.hpp"
 #include "auvplan/error.hpp"
+#include "auvplan/times.hpp"
 #include "field/netcdf_field.hpp"
 #include "parallel/tsan_annotations.hpp"
 
@@ -194,9 +196,22 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   } else {
     result.arrival_time = infeasible_time;
     result.travel_time = infeasible_time;
+    if (request.explain) apply_diagnosis(result, diagnose_no_route(*this, *grid, depart));
   }
   result.stats.total_seconds = seconds_since(t_total);
   return result;
+}
+
+std::vector<Vec2> straight_line(const Mission& mission, std::optional<Vec2> start) {
+  const Vec2 from = start.value_or(mission.start);
+  const double length = norm(mission.goal - from);
+  const auto legs = static_cast<int>(std::max(1.0, std::ceil(length / mission.grid.spacing - 1e-9)));
+  std::vector<Vec2> points;
+  for (int i = 0; i <= legs; ++i) {
+    const double f = static_cast<double>(i) / legs;
+    points.push_back(i == legs ? mission.goal : from + f * (mission.goal - from));
+  }
+  return points;
 }
 
 std::vector<double> simulate_route(const EdgeTraverser& traverser, std::span<const Vec2> positions,
@@ -270,6 +285,12 @@ PlanResult Planner::evaluate(std::span<const Vec2> waypoints, const EvaluateOpti
     t = arrive;
   }
   result.status = result.infeasible_legs.empty() ? SearchStatus::ok : SearchStatus::no_route;
+  if (!result.infeasible_legs.empty()) {
+    const std::size_t i = result.infeasible_legs.front();
+    double remaining = 0.0;
+    for (std::size_t k = i; k + 1 < waypoints.size(); ++k) remaining += norm(waypoints[k + 1] - waypoints[k]);
+    apply_diagnosis(result, diagnose_leg(*this, waypoints[i], waypoints[i + 1], result.legs[i].depart, remaining));
+  }
   result.arrival_time = t;
   result.travel_time = t - result.depart_time;
   result.stats.edges_evaluated = waypoints.size() - 1;
@@ -280,22 +301,7 @@ PlanResult Planner::evaluate(std::span<const Vec2> waypoints, const EvaluateOpti
 }
 
 DepartureWindow parse_departure_window(const std::string& text) {
-  DepartureWindow w;
-  char colon1 = 0;
-  char colon2 = 0;
-  std::istringstream in(text);
-  if (!(in >> w.first >> colon1 >> w.last >> colon2 >> w.step) || colon1 != ':' || colon2 != ':' ||
-      !(in >> std::ws).eof()) {
-    throw InputError("--depart-window '" + text + "': expected T0:T1:DT (time units)");
-  }
-  if (!std::isfinite(w.first) || !std::isfinite(w.last) || !(w.last >= w.first)) {
-    throw InputError("--depart-window '" + text + "': needs finite T0 <= T1");
-  }
-  if (!(w.step > 0.0) || !std::isfinite(w.step)) throw InputError("--depart-window '" + text + "': DT must be > 0");
-  if ((w.last - w.first) / w.step > 1e5) {
-    throw InputError("--depart-window '" + text + "': more than 100000 departures");
-  }
-  return w;
+  return parse_departure_window(text, MissionClock{});
 }
 
 std::vector<double> departure_times(const DepartureWindow& w) {
@@ -333,6 +339,7 @@ std::vector<DepartureCandidate> sweep_departures_threads(const Planner& planner,
             request.depart_time = departures[i];
             request.executor = nullptr;  // each search serial: the sweep is the parallel level
             request.progress = nullptr;
+            request.explain = false;  // the caller explains a sweep without any route
             results[i] = planner.plan(request);
           }
           AUVPLAN_TSAN_END_TASK();

@@ -1072,9 +1072,16 @@ NetcdfDescription describe_netcdf(const std::vector<std::string>& files,
   }
   out << "Depth: " << d.vertical << "\n";
   if (std::isfinite(h_min)) out << "Bottom depth (" << s.h.name << "): " << fmt(h_min, 1) << " .. " << fmt(h_max, 1) << " m\n";
-  out << "Land: " << fmt(100.0 * static_cast<double>(land) / static_cast<double>(nodes), 1) << " % of nodes"
-      << (s.mask ? " (" + s.mask.name + ")" : " (no mask)");
-  if (no_data > 0) out << ", plus " << fmt(100.0 * static_cast<double>(no_data) / static_cast<double>(nodes), 1) << " % water without data";
+  // Cells without data (NaN, _FillValue) are land to the planner: CMEMS and
+  // HYCOM mark their land that way, without a mask.
+  out << "Land: " << fmt(100.0 * static_cast<double>(land + no_data) / static_cast<double>(nodes), 1) << " % of nodes";
+  if (s.mask) {
+    out << " (" << fmt(100.0 * static_cast<double>(land) / static_cast<double>(nodes), 1) << " % by " << s.mask.name;
+    if (no_data > 0) out << ", " << fmt(100.0 * static_cast<double>(no_data) / static_cast<double>(nodes), 1) << " % cells without data";
+    out << ")";
+  } else {
+    out << (no_data > 0 ? " (cells without data: NaN or _FillValue; no mask)" : " (no mask)");
+  }
   out << "\n";
   out << "Current speed (m/s): surface min " << fmt(d.surface_speed_min) << ", mean " << fmt(d.surface_speed_mean)
       << ", max " << fmt(d.surface_speed_max) << "; all levels min " << fmt(d.speed_min) << ", mean "

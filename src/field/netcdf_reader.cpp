@@ -17,6 +17,7 @@
 
 #include "auvplan/error.hpp"
 #include "auvplan/geo.hpp"
+#include "field/forecast_paths.hpp"
 #include "field/roms_vertical.hpp"
 
 namespace auvplan::field::nc {
@@ -422,11 +423,16 @@ std::size_t Var::size() const noexcept {
 
 File::File(std::string path) : path_(std::move(path)) {
   std::error_code ec;
-  if (!std::filesystem::exists(path_, ec)) throw InputError(path_ + ": cannot open: no such file");
-  if (std::filesystem::is_directory(path_, ec)) throw InputError(path_ + ": cannot open: it is a directory");
+  const bool remote = is_remote_forecast(path_);  // OPeNDAP: NetCDF-C opens the URL itself
+  if (!remote && !std::filesystem::exists(path_, ec)) throw InputError(path_ + ": cannot open: no such file");
+  if (!remote && std::filesystem::is_directory(path_, ec)) throw InputError(path_ + ": cannot open: it is a directory");
   const int status = nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
   if (status != NC_NOERR) {
     ncid_ = -1;
+    if (remote) {
+      throw InputError(path_ + ": cannot open the OPeNDAP URL (" + nc_message(status) +
+                       "; the server must be reachable from this machine)");
+    }
     throw InputError(path_ + ": not a readable NetCDF file (" + nc_message(status) +
                      (status == NC_EHDFERR || status == NC_ENOTNC ? "; the file may be truncated or damaged" : "") +
                      ")");

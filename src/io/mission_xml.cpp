@@ -12,6 +12,7 @@
 
 #include "auvplan/error.hpp"
 #include "auvplan/mission.hpp"
+#include "field/forecast_paths.hpp"
 #include "io/xml_attributes.hpp"
 
 namespace auvplan {
@@ -121,9 +122,9 @@ void read_netcdf_current(const pugi::xml_node& node, const std::string& source, 
     const std::string name = child.name();
     if (name == "file") {
       c.reject_unknown_attributes({"path"});
-      const std::filesystem::path path(c.required_text("path"));
+      const std::string path = c.required_text("path");
       if (path.empty()) c.fail("path", "must not be empty");
-      m.current.files.push_back((path.is_absolute() ? path : base / path).lexically_normal().string());
+      m.current.files.push_back(field::resolve_forecast_path(base.string(), path));
     } else if (name == "variable") {
       c.reject_unknown_attributes({"role", "name"});
       static const char* roles[] = {"u", "v", "lon", "lat", "x", "y", "depth", "time", "mask", "angle", "h", "zeta"};

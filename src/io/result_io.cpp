@@ -63,6 +63,10 @@ nlohmann::json point(Vec2 p) { return nlohmann::json::array({p.x, p.y}); }
 // JSON has no infinity; a missing route's times are null.
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+nlohmann::json utc_or_null(const GeoReference& geo, double t) {
+  return std::isfinite(t) ? nlohmann::json(format_iso8601_utc(geo.start_epoch + t, 3)) : nlohmann::json();
+}
+
 }  // namespace
 
 std::string result_xml(const PlanResult& r) {
@@ -88,6 +92,9 @@ std::string result_xml(const PlanResult& r) {
     set(summary, "arrival_time", r.arrival_time);
     set(summary, "travel_time", r.travel_time);
     set(summary, "distance", r.distance);
+  } else if (!r.reason.empty()) {
+    set(summary, "reason", r.reason);
+    set(summary, "reason_message", r.reason_message);
   }
   set(summary, "legs", static_cast<int>(r.legs.size()));
 
@@ -124,8 +131,9 @@ std::string result_xml(const PlanResult& r) {
     set(l, "from_y", leg.from.y);
     set(l, "to_x", leg.to.x);
     set(l, "to_y", leg.to.y);
-    set(l, "depart", leg.depart);
-    set(l, "arrive", leg.arrive);
+    // A leg that cannot be flown has no times (never "inf" or a fake date).
+    if (std::isfinite(leg.depart)) set(l, "depart", leg.depart);
+    if (std::isfinite(leg.arrive)) set(l, "arrive", leg.arrive);
     set(l, "profile", leg.profile);
     set(l, "climb_to", leg.climb_to);
     set(l, "dive_to", leg.dive_to);
@@ -139,8 +147,8 @@ std::string result_xml(const PlanResult& r) {
       set(l, "from_lat", from.lat);
       set(l, "to_lon", to.lon);
       set(l, "to_lat", to.lat);
-      set(l, "depart_utc", format_iso8601_utc(r.geo->start_epoch + leg.depart, 3));
-      set(l, "arrive_utc", format_iso8601_utc(r.geo->start_epoch + leg.arrive, 3));
+      if (std::isfinite(leg.depart)) set(l, "depart_utc", format_iso8601_utc(r.geo->start_epoch + leg.depart, 3));
+      if (std::isfinite(leg.arrive)) set(l, "arrive_utc", format_iso8601_utc(r.geo->start_epoch + leg.arrive, 3));
     }
   }
   StringWriter writer;
@@ -175,6 +183,8 @@ PlanResult read_result_xml(const std::string& path) {
   r.arrival_time = summary.number_or("arrival_time", infeasible_time);
   r.travel_time = summary.number_or("travel_time", infeasible_time);
   r.distance = summary.number_or("distance", 0.0);
+  r.reason = summary.optional_text("reason").value_or("");
+  r.reason_message = summary.optional_text("reason_message").value_or("");
 
   for (const pugi::xml_node& p : root.child("profiles").children("profile")) {
     const io::XmlElementReader pr(p, path);
@@ -185,8 +195,8 @@ PlanResult read_result_xml(const std::string& path) {
     Leg leg;
     leg.from = {lr.required_number("from_x"), lr.required_number("from_y")};
     leg.to = {lr.required_number("to_x"), lr.required_number("to_y")};
-    leg.depart = lr.required_number("depart");
-    leg.arrive = lr.required_number("arrive");
+    leg.depart = lr.number_or("depart", infeasible_time);
+    leg.arrive = lr.number_or("arrive", infeasible_time);
     leg.profile = lr.integer_or("profile", -1);
     leg.climb_to = lr.required_number("climb_to");
     leg.dive_to = lr.required_number("dive_to");
@@ -224,8 +234,8 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
   for (const Leg& leg : r.legs) {
     legs.push_back({{"from", position(leg.from)},
                     {"to", position(leg.to)},
-                    {"depart", leg.depart},
-                    {"arrive", leg.arrive},
+                    {"depart", finite_or_null(leg.depart)},
+                    {"arrive", finite_or_null(leg.arrive)},
                     {"profile", leg.profile},
                     {"climb_to", leg.climb_to},
                     {"dive_to", leg.dive_to},
@@ -233,8 +243,8 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                     {"ground_speed", leg.ground_speed},
                     {"length", leg.length}});
     if (frame) {
-      legs.back()["depart_utc"] = format_iso8601_utc(r.geo->start_epoch + leg.depart, 3);
-      legs.back()["arrive_utc"] = format_iso8601_utc(r.geo->start_epoch + leg.arrive, 3);
+      legs.back()["depart_utc"] = utc_or_null(*r.geo, leg.depart);
+      legs.back()["arrive_utc"] = utc_or_null(*r.geo, leg.arrive);
       legs.back()["from_xy"] = point(leg.from);
       legs.back()["to_xy"] = point(leg.to);
     }
@@ -258,6 +268,17 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                 {"total_seconds", r.stats.total_seconds}};
   if (cpu_seconds >= 0.0) j["stats"]["cpu_seconds"] = cpu_seconds;
   if (!r.infeasible_legs.empty()) j["infeasible_legs"] = r.infeasible_legs;
+  if (r.straight) {
+    j["straight_travel_time"] = finite_or_null(r.straight->travel_time);
+    if (!std::isfinite(r.straight->travel_time)) {
+      j["straight_reason"] = r.straight->reason;
+      j["straight_reason_message"] = r.straight->reason_message;
+    }
+  }
+  if (r.status != SearchStatus::ok) {
+    j["reason"] = r.reason.empty() ? nlohmann::json() : nlohmann::json(r.reason);
+    j["reason_message"] = r.reason_message.empty() ? nlohmann::json() : nlohmann::json(r.reason_message);
+  }
   if (!departures.empty()) {
     nlohmann::json sweep = nlohmann::json::array();
     for (const DepartureCandidate& c : departures) {
@@ -303,6 +324,12 @@ std::string sample_field_json(const CurrentField& field, const Region& region, c
     j["lat"] = std::move(lats);
     j["frame_origin"] = {frame->origin().lon, frame->origin().lat};
   }
+  // Land (and cells without data, as CMEMS and HYCOM mark land) per lattice point.
+  nlohmann::json land = nlohmann::json::array();
+  for (double y : ys) {
+    for (double x : xs) land.push_back(!field.is_water(x, y));
+  }
+  j["land"] = std::move(land);
   nlohmann::json us = nlohmann::json::array();
   nlohmann::json vs = nlohmann::json::array();
   for (double t : s.times) {

@@ -20,6 +20,7 @@
 #include "auvplan/export.hpp"
 #include "auvplan/io.hpp"
 #include "io/export_detail.hpp"
+#include "io/route_formats.hpp"
 #include "io/xml_attributes.hpp"
 
 namespace auvplan {
@@ -515,6 +516,17 @@ RouteWaypoints read_route(const std::string& path) {
   buffer << in.rdbuf();
   const std::string text = buffer.str();
   if (trim(text).empty()) throw InputError(at_line(path, 1, "the file is empty (no route)"));
+  // The exports' binary and XML formats are told by content, whatever the extension.
+  std::string root;
+  if (const auto kind = io::sniff_route_content(text, &root)) {
+    if (*kind == "netcdf") return io::read_netcdf_route(path);
+    if (*kind == "gpx") return io::parse_gpx_route(text, path);
+    if (*kind == "kml") return io::parse_kml_route(text, path);
+    if (*kind == "other_xml") {
+      throw InputError(path + ": the root element is <" + root +
+                       ">, not a route: expected a result XML (<auvplan_result>), GPX (<gpx>) or KML (<kml>)");
+    }
+  }
   switch (detect(path, text)) {
     case RouteFormat::result_xml: return from_result_xml(text, path);
     case RouteFormat::geojson: return from_geojson(text, path);

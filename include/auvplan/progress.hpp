@@ -1,0 +1,53 @@
+// Search progress for people: settled nodes against an estimate of how many an
+// A* search settles, with the time left.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "auvplan/geometry.hpp"
+#include "auvplan/planner.hpp"
+#include "auvplan/search.hpp"
+
+namespace auvplan {
+
+/// About how many nodes a search of the mission settles. A* settles the nodes
+/// u with g(u) + h(u) <= T, T the travel time; with h = distance / (V + c),
+/// g(u) >= |start - u| / (V + c) and T taken as the still-water time
+/// |start - goal| / V, that is the ellipse |start - u| + |u - goal| <=
+/// |start - goal| (V + c) / V (c the current's speed bound). Dijkstra settles
+/// the disc |start - u| <= the same length. At least one node.
+[[nodiscard]] std::uint64_t estimated_settled_nodes(const Planner& planner, std::optional<Vec2> start = std::nullopt);
+
+/// "4928 of ~5200 nodes settled (95 %), 3.2 s, about 0.2 s left"; past the
+/// estimate: "6100 nodes settled (estimate 5200 passed), 4.0 s".
+[[nodiscard]] std::string progress_line(std::uint64_t settled, std::uint64_t estimate, double elapsed_s);
+
+/// Writes progress_line to a stream, at most every 200 ms (every second when
+/// not a terminal, one line each) and only once a search has run a second.
+class ProgressReporter final : public SearchProgress {
+ public:
+  ProgressReporter(std::FILE* out, bool terminal, std::uint64_t estimate);
+  ~ProgressReporter() override;
+  ProgressReporter(const ProgressReporter&) = delete;
+  ProgressReporter& operator=(const ProgressReporter&) = delete;
+  /// Starts the count of a new search (a departure of a sweep), with a label
+  /// such as "departure 3 of 12".
+  void next_search(std::string label);
+  void on_progress(std::uint64_t expanded, std::uint64_t nodes) override;
+
+ private:
+  std::FILE* out_;
+  bool terminal_;
+  std::uint64_t estimate_;
+  std::string label_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point search_start_ = start_;
+  std::chrono::steady_clock::time_point last_{};
+  bool shown_ = false;
+};
+
+}  // namespace auvplan

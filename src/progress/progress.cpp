@@ -1,0 +1,79 @@
+#include "auvplan/progress.hpp"
+
+#include <cmath>
+
+namespace auvplan {
+
+std::uint64_t estimated_settled_nodes(const Planner& planner, std::optional<Vec2> start_point) {
+  const Mission& m = planner.mission();
+  const Grid& grid = planner.grid();
+  const Vec2 start = start_point.value_or(m.start);
+  const Vec2 goal = m.goal;
+  const double V = m.vehicle.speed;
+  const double c = planner.field().speed_bound(m.region);
+  // One spacing of slack keeps the nodes next to the straight line.
+  const double reach = norm(goal - start) * (V + c) / V + m.grid.spacing;
+  const bool astar = m.search.algorithm == SearchAlgorithm::astar;
+  std::uint64_t count = 0;
+  for (NodeId u = 0; u < grid.node_count(); ++u) {
+    if (grid.is_blocked(u)) continue;
+    const Vec2 p = grid.position(u);
+    const double length = astar ? norm(p - start) + norm(goal - p) : norm(p - start);
+    if (length <= reach) ++count;
+  }
+  return std::max<std::uint64_t>(count, 1);
+}
+
+std::string progress_line(std::uint64_t settled, std::uint64_t estimate, double elapsed_s) {
+  char text[160];
+  if (settled <= estimate) {
+    const double fraction = static_cast<double>(settled) / static_cast<double>(std::max<std::uint64_t>(estimate, 1));
+    const int percent = static_cast<int>(std::min(99.0, std::floor(100.0 * fraction)));
+    if (settled > 0 && elapsed_s > 0.0) {
+      const double left = elapsed_s * static_cast<double>(estimate - settled) / static_cast<double>(settled);
+      std::snprintf(text, sizeof text, "%llu of ~%llu nodes settled (%d %%), %.1f s, about %.0f s left",
+                    static_cast<unsigned long long>(settled), static_cast<unsigned long long>(estimate), percent,
+                    elapsed_s, std::ceil(left));
+    } else {
+      std::snprintf(text, sizeof text, "%llu of ~%llu nodes settled (%d %%), %.1f s",
+                    static_cast<unsigned long long>(settled), static_cast<unsigned long long>(estimate), percent,
+                    elapsed_s);
+    }
+  } else {
+    std::snprintf(text, sizeof text, "%llu nodes settled (estimate %llu passed), %.1f s",
+                  static_cast<unsigned long long>(settled), static_cast<unsigned long long>(estimate), elapsed_s);
+  }
+  return text;
+}
+
+ProgressReporter::ProgressReporter(std::FILE* out, bool terminal, std::uint64_t estimate)
+    : out_(out), terminal_(terminal), estimate_(estimate) {}
+
+ProgressReporter::~ProgressReporter() {
+  if (shown_ && terminal_) std::fputc('\n', out_);
+}
+
+void ProgressReporter::next_search(std::string label) {
+  label_ = std::move(label);
+  search_start_ = std::chrono::steady_clock::now();
+}
+
+void ProgressReporter::on_progress(std::uint64_t expanded, std::uint64_t /*nodes*/) {
+  const auto now = std::chrono::steady_clock::now();
+  const double total = std::chrono::duration<double>(now - start_).count();
+  const auto interval = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(1000);
+  if (total < 1.0 || now - last_ < interval) return;
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - search_start_).count();
+  const std::string line =
+      "auvplan: " + (label_.empty() ? std::string() : label_ + ": ") + progress_line(expanded, estimate_, elapsed);
+  if (terminal_) {
+    std::fprintf(out_, "\r%s   ", line.c_str());
+  } else {
+    std::fprintf(out_, "%s\n", line.c_str());
+  }
+  std::fflush(out_);
+  shown_ = true;
+}
+
+}  // namespace auvplan
