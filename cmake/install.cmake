@@ -5,6 +5,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 install(TARGETS auvplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(auvplan_core PROPERTIES EXPORT_NAME core)  # auvplan::core, as in the build
 install(TARGETS auvplan_core EXPORT auvplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
