@@ -31,15 +31,16 @@ std::string place(const Mission& m, Vec2 p) {
   return out.str();
 }
 
+// "2016-02-04T12:00Z (t = 172800 s)" with a UTC origin, else "t = 12.5".
 std::string when(const Mission& m, double t) {
   const MissionClock clock = mission_clock(m);
-  std::string s = format_mission_time(t, clock);
+  std::ostringstream out;
   if (clock.epoch_of_zero) {
-    std::ostringstream out;
-    out << " (t = " << t << " s)";
-    s += out.str();
+    out << format_mission_time(t, clock) << " (t = " << t << " s)";
+  } else {
+    out << "t = " << t;
   }
-  return s;
+  return out.str();
 }
 
 bool inside_region(const Mission& m, Vec2 p) {
