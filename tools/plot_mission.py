@@ -236,6 +236,7 @@ class Sample:
     v: np.ndarray
     lon: np.ndarray | None = None  # geodetic missions: (ny, nx) lon/lat of each lattice point
     lat: np.ndarray | None = None
+    land: np.ndarray | None = None  # (ny, nx) the planner's land: masked and NaN cells (CMEMS, HYCOM)
 
     def at(self, t: float) -> tuple[np.ndarray, np.ndarray, float]:
         """The lattice nearest in time to t: (u, v, its time)."""
@@ -259,8 +260,9 @@ def read_sample(path: str) -> Sample:
     v = np.asarray(j["v"], dtype=float).reshape(shape)  # null (land, no data) -> NaN
     lon = np.asarray(j["lon"], dtype=float).reshape(shape[1:]) if "lon" in j else None
     lat = np.asarray(j["lat"], dtype=float).reshape(shape[1:]) if "lat" in j else None
+    land = np.asarray(j["land"], dtype=bool).reshape(shape[1:]) if "land" in j else None
     return Sample(path, x, y, [float(t) for t in j["times"]], (float(j["band"][0]), float(j["band"][1])), u, v,
-                  lon, lat)
+                  lon, lat, land)
 
 
 # --------------------------------------------------------------------- the mission
@@ -1012,7 +1014,15 @@ class GeoField:
         self.tri = matplotlib.tri.Triangulation(sample.lon.ravel(), sample.lat.ravel(), tris)
         self.finder = self.tri.get_trifinder()
         null = ~np.isfinite(sample.u[0])  # land does not change with time (docs/netcdf.md)
-        if forecast is not None:
+        if sample.land is not None:
+            # The sample says where the planner sees land: the mask and the cells
+            # without data (NaN, as CMEMS and HYCOM mark land); off the forecast's
+            # grid a point is outside the data, not land.
+            inside = (np.isfinite(forecast.interp(np.ones_like(forecast.wet), sample.lon, sample.lat))
+                      if forecast is not None else np.ones(null.shape, dtype=bool))
+            self.land = null & sample.land & inside
+            self.nodata = null & ~self.land
+        elif forecast is not None:
             # Land: no current, inside the grid, in a cell with a land node. Elsewhere
             # a point without current is outside the grid or on nodes without data.
             dry = forecast.interp(1.0 - forecast.wet, sample.lon, sample.lat)
@@ -1021,7 +1031,7 @@ class GeoField:
         else:
             self.land = null
             self.nodata = np.zeros_like(null)
-        self.known_land = forecast is not None
+        self.known_land = forecast is not None or sample.land is not None
         lon_min, lon_max, lat_min, lat_max = view
         cos0 = math.cos(math.radians(0.5 * (lat_min + lat_max)))
         n_lon = 90
