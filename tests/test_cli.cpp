@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -549,6 +550,23 @@ TEST(CliStraightLine, PlanReportsWhatEvaluateStraightFlies) {
     EXPECT_TRUE(plan.at("straight_travel_time").is_null());
     EXPECT_EQ(plan.at("straight_reason"), line.at("reason"));
   }
+}
+
+TEST(CliStraightLine, AFasterStraightLineIsFlagged) {
+  // Still water, (0, 0) to (10, 3): the 1-sector grid's best path is 7 steps east
+  // and 3 diagonal, 7 + 3 sqrt(2); the straight line is sqrt(109) (speed 1).
+  const TempDir dir;
+  const std::string mission = dir.file("zigzag.xml");
+  std::ofstream(mission) << R"(<mission name="zigzag">
+  <region xmin="0" xmax="10" ymin="-1" ymax="4"/><start x="0" y="0"/><goal x="10" y="3"/>
+  <grid sectors="1" spacing="1"/><vehicle speed="1"/><current model="uniform"/></mission>)";
+  const nlohmann::json j = json_of(run_cli({"plan", mission, "--json"}));
+  EXPECT_NEAR(j.at("travel_time").get<double>(), 7.0 + 3.0 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(j.at("straight_travel_time").get<double>(), std::sqrt(109.0), 1e-9);
+  const CliRun text = run_cli({"plan", mission});
+  ASSERT_EQ(text.code, 0) << describe(text);
+  EXPECT_TRUE(contains(text.out, "faster than the route by 0.80")) << text.out;
+  EXPECT_TRUE(contains(text.out, "--spacing and --sectors")) << text.out;
 }
 
 TEST(CliGrid, SpacingAndSectorsOverrideTheMission) {

@@ -124,13 +124,14 @@ std::string reason_text(const Planner& planner, const ProfileWalk& w, const std:
       return "the current has no data at " + place(m, w.where) + " at " + when(m, w.t);
     case NoRouteReason::current_too_strong: {
       std::ostringstream out;
-      out.precision(3);
+      out.precision(4);
+      const char* unit = mission_clock(m).seconds_per_unit ? " m/s" : "";
       if (w.across >= V) {
-        out << "the current across the track (" << w.across << ") exceeds the vehicle's speed (" << V
-            << ", crab limit) at " << place(m, w.where);
+        out << "the current across the track (" << w.across << unit << ") is at least the vehicle's speed (" << V
+            << unit << "): crab limit at " << place(m, w.where);
       } else {
-        out << "the current against the track (" << -w.along << ") stalls the vehicle (speed " << V << ") at "
-            << place(m, w.where);
+        out << "the current against the track (" << -w.along << unit << ") stalls the vehicle (speed " << V << unit
+            << ") at " << place(m, w.where);
       }
       out << " at " << when(m, w.t);
       return out.str();
