@@ -15,11 +15,11 @@
 namespace auvplan {
 
 /// About how many nodes a search of the mission settles. A* settles the nodes
-/// u with g(u) + h(u) <= T, T the travel time; with h = distance / (V + c),
-/// g(u) >= |start - u| / (V + c) and T taken as the still-water time
-/// |start - goal| / V, that is the ellipse |start - u| + |u - goal| <=
-/// |start - goal| (V + c) / V (c the current's speed bound). Dijkstra settles
-/// the disc |start - u| <= the same length. At least one node.
+/// u with g(u) + h(u) <= T, T the travel time, h = |u - goal| / (V + c) its
+/// bound (c the current's speed bound). Taking g(u) ~ |start - u| / V and T ~
+/// |start - goal| / V (still water) gives the oval |start - u| + |u - goal|
+/// V / (V + c) <= |start - goal| (+ one spacing); Dijkstra (h = 0) settles the
+/// disc |start - u| <= the same length. At least one node.
 [[nodiscard]] std::uint64_t estimated_settled_nodes(const Planner& planner, std::optional<Vec2> start = std::nullopt);
 
 /// "4928 of ~5200 nodes settled (95 %), 3.2 s, about 0.2 s left"; past the

@@ -12,13 +12,13 @@ std::uint64_t estimated_settled_nodes(const Planner& planner, std::optional<Vec2
   const double V = m.vehicle.speed;
   const double c = planner.field().speed_bound(m.region);
   // One spacing of slack keeps the nodes next to the straight line.
-  const double reach = norm(goal - start) * (V + c) / V + m.grid.spacing;
-  const bool astar = m.search.algorithm == SearchAlgorithm::astar;
+  const double reach = norm(goal - start) + m.grid.spacing;
+  const double h_weight = m.search.algorithm == SearchAlgorithm::astar ? V / (V + c) : 0.0;
   std::uint64_t count = 0;
   for (NodeId u = 0; u < grid.node_count(); ++u) {
     if (grid.is_blocked(u)) continue;
     const Vec2 p = grid.position(u);
-    const double length = astar ? norm(p - start) + norm(goal - p) : norm(p - start);
+    const double length = norm(p - start) + h_weight * norm(goal - p);
     if (length <= reach) ++count;
   }
   return std::max<std::uint64_t>(count, 1);
