@@ -689,3 +689,36 @@ TEST(CliField, NanCellsOfCmemsFilesAreLand) {
   EXPECT_EQ(json_of(plan).at("reason"), "land") << plan.out;
   EXPECT_EQ(json_of(plan).at("straight_reason"), "land") << plan.out;
 }
+
+TEST(CliInstall, ManPageAndCompletionKnowEveryOption) {
+  const std::string man = [] {
+    std::string text = read_text(source_path("docs/auvplan.1"));
+    std::string plain;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\\' && i + 1 < text.size() && text[i + 1] == '-') continue;  // troff "\-" is '-'
+      plain += text[i];
+    }
+    return plain;
+  }();
+  const std::string completion = read_text(source_path("tools/auvplan-completion.bash"));
+  std::size_t checked = 0;
+  for (const std::string sub : {"plan", "evaluate", "export", "field", "profiles", "sample"}) {
+    const CliRun help = run_cli({sub, "--help"});
+    ASSERT_EQ(help.code, 0) << describe(help);
+    EXPECT_TRUE(contains(man, ".B auvplan " + sub) || contains(man, "auvplan " + sub)) << sub;
+    std::istringstream words(help.out);
+    std::string word;
+    while (words >> word) {
+      const std::size_t dashes = word.find("--");  // "--json", "-o,--output"
+      if (dashes == std::string::npos || (dashes > 0 && word[dashes - 1] != ',') || word.size() < dashes + 3) continue;
+      const std::string option = word.substr(dashes, word.find_first_of(" ,=[:", dashes) - dashes);
+      if (option == "--help" || option == "--inject-fault") continue;
+      ++checked;
+      EXPECT_TRUE(contains(completion, option)) << sub << " " << option << " not in the bash completion";
+      if (sub == "plan") {
+        EXPECT_TRUE(contains(man, option)) << option << " not in the man page";
+      }
+    }
+  }
+  EXPECT_GT(checked, 35u);  // the plan options alone are more than 20
+}
