@@ -388,7 +388,7 @@ nlohmann::json json_of(const CliRun& r) {
 // A CMEMS-style CF file: 1-D lon/lat, two depths, three records 12 h apart from
 // 2016-02-02T12Z, uo 0.2 m/s east; no mask: land is NaN, a block of columns in
 // the middle of the eastern half.
-void write_cmems_like(const std::string& path) {
+void write_cmems_like(const std::string& path, bool pocket = false) {
   int id = -1;
   ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &id), NC_NOERR);
   const std::size_t nt = 3, nz = 2, ny = 12, nx = 16;
@@ -417,7 +417,10 @@ void write_cmems_like(const std::string& path) {
   std::vector<double> u(nt * nz * ny * nx, 0.2), v(nt * nz * ny * nx, 0.0);
   for (std::size_t k = 0; k < nt * nz; ++k) {
     for (std::size_t j = 0; j < ny; ++j) {
-      for (std::size_t i = 10; i < 13; ++i) u[(k * ny + j) * nx + i] = v[(k * ny + j) * nx + i] = NAN;
+      for (std::size_t i = 10; i < (pocket ? nx : 13); ++i) {
+        // pocket: land from column 10 east, but for one wet node at (13, 6)
+        if (!(pocket && i == 13 && j == 6)) u[(k * ny + j) * nx + i] = v[(k * ny + j) * nx + i] = NAN;
+      }
     }
   }
   nc_put_var_double(id, vt, t.data());
@@ -721,4 +724,21 @@ TEST(CliInstall, ManPageAndCompletionKnowEveryOption) {
     }
   }
   EXPECT_GT(checked, 35u);  // the plan options alone are more than 20
+}
+
+TEST(CliReasons, AGoalInAPocketOfWaterIsUnreachable) {
+  // One wet node (lon 6.3, lat 60.3) inside the land east of 6.0 E: the goal is
+  // in water, but no grid vertex near it is.
+  const TempDir dir;
+  const std::string file = dir.file("pocket.nc");
+  write_cmems_like(file, true);
+  const std::string mission = dir.file("pocket.xml");
+  std::string xml = cmems_mission(file, "6.3");
+  xml.replace(xml.find("spacing=\"2000\""), 14, "spacing=\"7000\"");
+  std::ofstream(mission) << xml;
+  const CliRun r = run_cli({"plan", mission, "--json", "-q"});
+  ASSERT_EQ(r.code, 3) << describe(r);
+  const nlohmann::json j = json_of(r);
+  EXPECT_EQ(j.at("reason"), "unreachable_goal") << j.dump();
+  EXPECT_TRUE(contains(j.at("reason_message").get<std::string>(), "move the goal or use a finer grid")) << j.dump();
 }
