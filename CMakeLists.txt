@@ -62,11 +62,13 @@ if(AUVPLAN_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 if(AUVPLAN_BUILD_FUZZ)
   add_subdirectory(fuzz)
 else()
   add_subdirectory(apps)
+  include(cmake/install.cmake)
 endif()
 
 if(AUVPLAN_BUILD_TESTS)

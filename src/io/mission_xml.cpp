@@ -16,6 +16,7 @@
 #include "auvplan/mission.hpp"
 #include "auvplan/profiles.hpp"
 #include "auvplan/safe_io.hpp"
+#include "field/forecast_paths.hpp"
 #include "io/xml_attributes.hpp"
 
 namespace auvplan {
@@ -144,9 +145,9 @@ void read_netcdf_current(const pugi::xml_node& node, const std::string& source, 
     c.reject_content();
     if (name == "file") {
       c.reject_unknown_attributes({"path", "time_origin"});
-      const std::filesystem::path path(c.required_text("path"));
+      const std::string path = c.required_text("path");
       if (path.empty()) c.fail("path", "must not be empty");
-      m.current.files.push_back((path.is_absolute() ? path : base / path).lexically_normal().string());
+      m.current.files.push_back(field::resolve_forecast_path(base.string(), path));
       // The date of time units without one (ROMS/CROCO "second"), checked now.
       const std::string origin = c.optional_text("time_origin").value_or("");
       if (!origin.empty()) (void)parse_iso8601_utc(origin, c.where("time_origin"));
