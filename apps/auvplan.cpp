@@ -499,7 +499,7 @@ int run_profiles(const ProfilesOptions& o) {
 
 int run_sample(const SampleOptions& o) {
   if (!o.output.empty()) check_output_file(o.output);
-  check_option_times("--times", o.times);
+  if (o.times.size() > 1000) throw InputError("--times: at most 1000 times (" + std::to_string(o.times.size()) + " given)");
   // nx * ny points, each a band mean, per time: keep a sample within seconds.
   if (static_cast<double>(o.nx) * o.ny * static_cast<double>(std::max<std::size_t>(1, o.times.size())) > 1e7) {
     throw InputError("sample: --nx x --ny x times must be at most 1e7 points");
@@ -514,6 +514,7 @@ int run_sample(const SampleOptions& o) {
   if (!o.times.empty()) {
     sampling.times.clear();
     for (const std::string& t : o.times) sampling.times.push_back(parse_mission_time(t, mission_clock(mission), "--times"));
+    check_option_times("--times", sampling.times);
   }
   if (!o.band.empty()) std::tie(sampling.z_top, sampling.z_bottom) = parse_option_band("--band", o.band);
   std::optional<LocalFrame> frame;
