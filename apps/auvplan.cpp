@@ -1,5 +1,6 @@
 // auvplan: the command-line tool. Thin by design: it parses arguments, calls the
 // library and maps errors to exit codes (docs/cli.md).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -57,6 +58,7 @@ struct PlanOptions {
   std::vector<std::string> exports;  // FORMAT:PATH
   int max_waypoints = 8;
   bool quiet = false;
+  std::string scenario;  // <scenarios> missions: plan this scenario alone
 };
 
 // Rejects --export requests the mission cannot satisfy, before anything runs
@@ -214,6 +216,22 @@ PlanResult plan_with(const Planner& planner, const PlanOptions& o, const Executo
   return best;
 }
 
+// Missions with <scenarios>: the objective and the route's times in each scenario.
+void print_scenarios(const PlanResult& result) {
+  if (!result.scenarios) return;
+  const ScenarioSummary& sc = *result.scenarios;
+  std::cout << "objective " << sc.objective << ": " << sc.value << " (legs show scenario '" << sc.legs_scenario
+            << "')\n";
+  for (const ScenarioTimes& t : sc.scenarios) {
+    std::cout << "  scenario " << t.name << " (weight " << t.weight << "): ";
+    if (std::isfinite(t.arrival_time)) {
+      std::cout << "travel time " << t.travel_time << ", arrival " << t.arrival_time << "\n";
+    } else {
+      std::cout << "cannot be flown\n";
+    }
+  }
+}
+
 int report_plan(const PlanOptions& o, PlanResult& result, const ExecutorConfig& config,
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
   result.stats.executor = to_string(config.kind);
@@ -228,8 +246,15 @@ int report_plan(const PlanOptions& o, PlanResult& result, const ExecutorConfig& 
   } else if (result.status == SearchStatus::ok) {
     std::cout << "route found: " << result.legs.size() << " legs, travel time " << result.travel_time
               << ", departure " << result.depart_time << ", arrival " << result.arrival_time << "\n";
+    print_scenarios(result);
   } else {
-    std::cout << "no route found\n";
+    std::cout << "no route found";
+    if (result.scenarios) {
+      const std::string& name = result.scenarios->no_route_scenario;
+      std::cout << (name.empty() ? std::string(" that can be flown in every scenario")
+                                 : " in scenario '" + name + "'");
+    }
+    std::cout << "\n";
   }
   return result.status == SearchStatus::ok ? exit_code_ok : exit_code_no_route;
 }
@@ -310,8 +335,56 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
 }
 #endif
 
+// A mission with <scenarios>: the robust route, or the best of a departure window.
+int run_plan_scenarios(Mission mission, const PlanOptions& o, const ExecutorConfig& config) {
+  if (!o.from.empty()) throw InputError("--from: replanning is not available for missions with <scenarios>");
+  if (config.level != ParallelLevel::expansion) {
+    throw InputError(std::string("--level ") + to_string(config.level) +
+                     ": missions with <scenarios> run at the expansion level");
+  }
+  const ScenarioPlanner planner(std::move(mission));
+  const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(planner.traversers(), config);
+  ScenarioRequest request;
+  request.executor = executor.get();
+  request.depart_time = base_request(planner.mission(), o).depart_time;
+  std::vector<DepartureCandidate> candidates;
+  PlanResult result;
+  if (o.depart_window.empty()) {
+    result = planner.plan(request);
+  } else {
+    // The objective is an arrival: departures compete on it minus the departure.
+    bool have = false;
+    for (const double t : departure_times(parse_departure_window(o.depart_window))) {
+      request.depart_time = t;
+      PlanResult r = planner.plan(request);
+      const double travel = r.status == SearchStatus::ok ? r.scenarios->value - t : infeasible_time;
+      candidates.push_back({t, r.status, travel});
+      if (!have || (r.status == SearchStatus::ok &&
+                    (result.status != SearchStatus::ok || travel < result.scenarios->value - result.depart_time))) {
+        result = std::move(r);
+        have = true;
+      }
+    }
+  }
+  return report_plan(o, result, config, candidates, process_cpu_seconds());
+}
+
 int run_plan(int argc, char** argv, const PlanOptions& o) {
   Mission mission = read_mission(o.mission);
+  if (!o.scenario.empty()) {
+    if (!mission.scenarios) throw InputError("--scenario " + o.scenario + ": the mission has no <scenarios>");
+    const std::vector<Scenario>& list = mission.scenarios->scenarios;
+    const auto it = std::find_if(list.begin(), list.end(), [&](const Scenario& s) { return s.name == o.scenario; });
+    if (it == list.end()) throw InputError("--scenario " + o.scenario + ": no scenario of that name in " + o.mission);
+    mission = scenario_mission(mission, static_cast<std::size_t>(it - list.begin()));
+  }
+  if (mission.scenarios) {
+    if (!o.current.empty()) throw InputError("--current: not available for missions with <scenarios>");
+    check_exports(mission.geodetic.has_value(), o.exports);
+    if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
+    if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
+    return run_plan_scenarios(std::move(mission), o, executor_config(o));
+  }
   if (!o.current.empty()) {
     if (mission.current.model != "netcdf") throw InputError("--current: the mission's current model is not netcdf");
     mission.current.files = o.current;
@@ -360,8 +433,15 @@ std::vector<Vec2> straight_line(const Mission& mission) {
 
 int run_evaluate(const EvaluateCliOptions& o) {
   if (o.straight == !o.route.empty()) throw InputError("evaluate: give either a ROUTE file or --straight");
-  const Planner planner(read_mission(o.mission));
+  Mission read = read_mission(o.mission);
+  std::unique_ptr<ScenarioPlanner> scenarios;
+  if (read.scenarios) {
+    scenarios = std::make_unique<ScenarioPlanner>(read);
+    read = scenario_mission(read, 0);  // the first scenario checks and reads the route
+  }
+  const Planner planner(std::move(read));
   const Mission& mission = planner.mission();
+  std::vector<int> committed;  // a result's own profiles, flown in every scenario
   check_exports(mission.geodetic.has_value(), o.exports);
   std::vector<Vec2> waypoints;
   EvaluateOptions options;
@@ -383,6 +463,16 @@ int run_evaluate(const EvaluateCliOptions& o) {
                               (!planned.geo || (planned.geo->origin.lon == mission.geodetic->origin.lon &&
                                                 planned.geo->origin.lat == mission.geodetic->origin.lat));
       if (same_frame) waypoints = route_positions(planned);
+      // Its profiles are committed when they index the same table.
+      bool same_table = planned.profiles.size() == planner.profiles().size();
+      for (std::size_t p = 0; same_table && p < planned.profiles.size(); ++p) {
+        same_table = planned.profiles[p].climb_to == planner.profiles()[p].climb_to &&
+                     planned.profiles[p].dive_to == planner.profiles()[p].dive_to;
+      }
+      for (const Leg& leg : planned.legs) same_table = same_table && leg.profile >= 0;
+      if (same_frame && same_table && route.includes_start) {
+        for (const Leg& leg : planned.legs) committed.push_back(leg.profile);
+      }
     }
     if (!route.includes_start) {
       waypoints.insert(waypoints.begin(), mission.start);
@@ -396,7 +486,8 @@ int run_evaluate(const EvaluateCliOptions& o) {
   PlanOptions as_plan;
   as_plan.at = o.at;
   options.depart_time = base_request(mission, as_plan).depart_time;
-  const PlanResult result = planner.evaluate(waypoints, options);
+  const PlanResult result =
+      scenarios ? scenarios->evaluate(waypoints, committed, options) : planner.evaluate(waypoints, options);
   if (!o.output.empty()) write_file_atomically(o.output, result_xml(result));
   if (result.status == SearchStatus::ok) write_exports(result, o.exports, o.max_waypoints);
   if (o.json) {
@@ -404,7 +495,11 @@ int run_evaluate(const EvaluateCliOptions& o) {
   } else if (result.status == SearchStatus::ok) {
     std::cout << "route flown: " << result.legs.size() << " legs, travel time " << result.travel_time << ", arrival "
               << result.arrival_time << "\n";
+    print_scenarios(result);
+  } else if (result.scenarios && result.infeasible_legs.empty()) {
+    std::cout << "no one profile per leg lets the route be flown in every scenario\n";
   } else {
+    if (result.scenarios) std::cout << "scenario '" << result.scenarios->legs_scenario << "': ";
     std::cout << "leg " << result.infeasible_legs.front() + 1 << " of " << result.legs.size()
               << " cannot be flown\n";
   }
@@ -508,6 +603,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--at", plan.at, "Replan departing at this time: ISO 8601 UTC (geodetic) or mission time units");
   plan_cmd->add_option("--current", plan.current, "Replan with these newer forecast files (netcdf missions)");
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress display on stderr");
+  plan_cmd->add_option("--scenario", plan.scenario,
+                       "Missions with <scenarios>: plan this scenario alone (its own optimum)");
   plan_cmd->add_option("--export", plan.exports,
                        "FORMAT:PATH, repeatable: goto, yo, kml, geojson, gpx, csv, netcdf (docs/exports.md)");
   plan_cmd->add_option("--max-waypoints", plan.max_waypoints, "Most waypoints per Slocum goto file")

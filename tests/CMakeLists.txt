@@ -19,6 +19,7 @@ set(AUVPLAN_TEST_SOURCES
   test_forecast_planning.cpp
   test_route_tools.cpp
   test_geo_frame.cpp
+  test_scenarios.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
@@ -42,6 +43,7 @@ endforeach()
 add_dependencies(test_cli auvplan)
 add_dependencies(test_forecast_planning auvplan)
 add_dependencies(test_route_tools auvplan)
+add_dependencies(test_scenarios auvplan)
 if(AUVPLAN_WITH_MPI)
   add_dependencies(test_mpi auvplan)
 endif()

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -70,6 +71,8 @@ struct CurrentConfig {
   std::vector<std::pair<std::string, double>> parameters;  // analytic models
   std::vector<std::string> files;                          // netcdf: forecast files (absolute paths)
   std::vector<std::pair<std::string, std::string>> variables;  // netcdf: role -> variable name overrides
+  /// netcdf: use only this time record (0-based, in time order) as a steady field.
+  std::optional<std::size_t> record;
   std::string source = "<current>";  // for error messages: where the config came from
 };
 

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "auvplan/field.hpp"
 #include "auvplan/geo.hpp"
@@ -56,6 +57,25 @@ struct SearchConfig {
   SearchAlgorithm algorithm = SearchAlgorithm::astar;
 };
 
+/// How a route is scored over several forecast scenarios (include/auvplan/scenarios.hpp).
+enum class ScenarioObjective {
+  worst,     // the latest of the scenarios' arrivals
+  expected,  // the weighted mean of the arrivals (weights normalised to sum 1)
+};
+
+/// One possible ocean: a current field with a name and a weight.
+struct Scenario {
+  std::string name;      // unique within the mission; default "scenario-N" (1-based)
+  double weight = 1.0;   // > 0 (dimensionless), normalised over the scenarios when read
+  CurrentConfig current;
+};
+
+/// <scenarios>: the route is planned once and flown in every scenario.
+struct ScenarioSet {
+  ScenarioObjective objective = ScenarioObjective::worst;
+  std::vector<Scenario> scenarios;  // two or more
+};
+
 struct Mission {
   std::string name;
   std::string source;        // file the mission came from, for messages and relative paths
@@ -71,7 +91,8 @@ struct Mission {
   GridConfig grid;
   VehicleConfig vehicle;
   std::optional<DiveProfileConfig> dive_profiles;  // absent: one band over the field's depths
-  CurrentConfig current;
+  CurrentConfig current;     // with <scenarios>: the first scenario's current
+  std::optional<ScenarioSet> scenarios;  // set when the mission has <scenarios> instead of <current>
   SearchConfig search;
   IntegrationConfig integration;
 };

@@ -53,6 +53,28 @@ struct GeoReference {
   [[nodiscard]] LocalFrame frame() const { return LocalFrame(origin.lon, origin.lat); }
 };
 
+/// One scenario's times of a route planned or flown over several scenarios.
+struct ScenarioTimes {
+  std::string name;
+  double weight = 1.0;                   // normalised (dimensionless)
+  double travel_time = infeasible_time;  // time units; infinite when the route cannot be flown there
+  double arrival_time = infeasible_time; // time units
+};
+
+/// What a route over <scenarios> adds to a result (include/auvplan/scenarios.hpp).
+struct ScenarioSummary {
+  std::string objective;               // "worst" | "expected"
+  double value = infeasible_time;      // the objective of the arrivals (an arrival time, time units)
+  std::vector<ScenarioTimes> scenarios;
+  std::string legs_scenario;           // whose times the legs show: the one that arrives last
+  std::string no_route_scenario;       // no route: a scenario without a route of its own (empty: each
+                                       // has one, but none serves them all)
+  std::uint64_t labels_created = 0;    // search statistics (zero for evaluations)
+  std::uint64_t labels_expanded = 0;
+  std::uint64_t nodes_labelled = 0;
+  std::uint64_t max_labels_per_node = 0;
+};
+
 struct PlanResult {
   SearchStatus status = SearchStatus::no_route;
   std::optional<GeoReference> geo;  // set for geodetic missions: positions are frame metres, times seconds
@@ -67,6 +89,8 @@ struct PlanResult {
   /// Evaluations only: the first leg that cannot be flown (its arrive and those
   /// after it are infinite); empty when every leg is feasible.
   std::vector<std::size_t> infeasible_legs;
+  /// Missions with <scenarios>: the objective and every scenario's times.
+  std::optional<ScenarioSummary> scenarios;
 };
 
 /// The points a route passes: the first leg's start, then every leg's end

@@ -68,6 +68,7 @@ std::shared_ptr<const CurrentField> make_mission_field(const Mission& m) {
   // (clamped to the forecast's end).
   config.time_end_epoch = config.time_begin_epoch + 60.0 * 86400.0;
   config.source = m.current.source;
+  config.record = m.current.record;
   return field::load_netcdf_field(config);
 }
 

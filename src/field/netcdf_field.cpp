@@ -429,8 +429,14 @@ std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& co
     // ---- time records ----
     std::size_t r_first = 0;
     std::size_t r_last = 0;
-    F.steady_ = records.size() <= 1;
-    if (!F.steady_) {
+    F.steady_ = records.size() <= 1 || config.record.has_value();
+    if (config.record) {
+      if (*config.record >= std::max<std::size_t>(records.size(), 1)) {
+        throw InputError(config.source + ": record=\"" + std::to_string(*config.record) + "\": the forecast has " +
+                         std::to_string(records.size()) + " time records (0-based)");
+      }
+      r_first = r_last = records.empty() ? 0 : *config.record;
+    } else if (!F.steady_) {
       const double t0 = records.front().epoch;
       const double t1 = records.back().epoch;
       const double begin = config.time_begin_epoch;
@@ -734,7 +740,7 @@ std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& co
     nc::RecordFields rf;
     std::vector<std::size_t> order(F.nlev_);
     for (std::size_t r = 0; r < nrec; ++r) {
-      nc::read_record(data, F.steady_ ? 0 : r_first + r, box, statics, rf);
+      nc::read_record(data, r_first + r, box, statics, rf);
       for (std::size_t n = 0; n < nodes; ++n) {
         const double phi = F.grid_angle_[n] + F.frame_rotation_[n];
         const double c = std::cos(phi);

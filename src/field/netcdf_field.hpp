@@ -49,6 +49,9 @@ struct NetcdfFieldConfig {
   /// without a time axis, or with a single record, is steady (valid at all times).
   double time_begin_epoch = 0.0;
   double time_end_epoch = 0.0;
+  /// Only this record (0-based, in time order) is loaded, as a steady field;
+  /// the time range above is then not used.
+  std::optional<std::size_t> record;
   /// Names where the config came from in messages, e.g. "mission.xml: <current>".
   std::string source;
 };

@@ -110,8 +110,14 @@ Vec2 read_point(const XmlElementReader& r, const Region& region) {
 // <current model="netcdf"><file path="..."/>... <variable role="u" name="uo"/>...</current>
 void read_netcdf_current(const pugi::xml_node& node, const std::string& source, Mission& m) {
   const XmlElementReader r(node, source);
-  r.reject_unknown_attributes({"model"});
+  r.reject_unknown_attributes({"model", "record"});
   m.current.source = r.where();
+  m.current.record.reset();
+  if (node.attribute("record")) {
+    const int record = r.integer_or("record", 0);
+    if (record < 0) r.fail("record", "must be a time record index >= 0 (0-based)");
+    m.current.record = static_cast<std::size_t>(record);
+  }
   m.current.files.clear();
   m.current.variables.clear();
   const std::filesystem::path base = std::filesystem::path(source).parent_path();
@@ -170,6 +176,58 @@ void read_current(const pugi::xml_node& node, const std::string& source, Mission
   (void)make_field(m.current);
 }
 
+// <scenarios objective="worst|expected"><current name="..." weight="..." model="..."/>...</scenarios>
+void read_scenarios(const pugi::xml_node& node, const std::string& source, Mission& m) {
+  const XmlElementReader r(node, source);
+  r.reject_unknown_attributes({"objective"});
+  ScenarioSet set;
+  const std::string objective = r.optional_text("objective").value_or("worst");
+  if (objective == "worst") {
+    set.objective = ScenarioObjective::worst;
+  } else if (objective == "expected") {
+    set.objective = ScenarioObjective::expected;
+  } else {
+    r.fail("objective", "unknown objective (known: worst expected)");
+  }
+  double total_weight = 0.0;
+  for (const pugi::xml_node& child : node.children()) {
+    if (child.type() != pugi::node_element) continue;
+    if (std::string(child.name()) != "current") {
+      throw InputError(source + ": <" + std::string(child.name()) + ">: unknown element in <scenarios> (known: current)");
+    }
+    const XmlElementReader c(child, source);
+    Scenario scenario;
+    scenario.name = c.optional_text("name").value_or("scenario-" + std::to_string(set.scenarios.size() + 1));
+    if (scenario.name.empty()) c.fail("name", "must not be empty");
+    for (const Scenario& other : set.scenarios) {
+      if (other.name == scenario.name) c.fail("name", "two scenarios have this name");
+    }
+    scenario.weight = c.number_or("weight", 1.0);
+    if (!(scenario.weight > 0.0)) c.fail("weight", "must be > 0 (weights are normalised to sum 1)");
+    total_weight += scenario.weight;
+    // The model reader knows nothing of name and weight: it reads a copy without them.
+    pugi::xml_document copy;
+    pugi::xml_node current = copy.append_copy(child);
+    current.remove_attribute("name");
+    current.remove_attribute("weight");
+    try {
+      read_current(current, source, m);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + " (scenario '" + scenario.name + "')");
+    }
+    scenario.current = m.current;
+    scenario.current.source = source + ": <scenarios> <current name=\"" + scenario.name + "\">";
+    set.scenarios.push_back(std::move(scenario));
+  }
+  if (set.scenarios.size() < 2) {
+    r.fail("objective", "<scenarios> needs two or more <current> elements, found " +
+                            std::to_string(set.scenarios.size()) + " (one forecast: use <current> alone)");
+  }
+  for (Scenario& scenario : set.scenarios) scenario.weight /= total_weight;
+  m.current = set.scenarios.front().current;
+  m.scenarios = std::move(set);
+}
+
 void read_dive_profiles(const pugi::xml_node& node, const std::string& source, Mission& m) {
   const XmlElementReader r(node, source);
   r.reject_unknown_attributes(
@@ -203,7 +261,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   for (const pugi::xml_node& child : root.children()) {
     if (child.type() != pugi::node_element) continue;
     static const char* known[] = {"region", "start", "goal", "grid", "vehicle", "dive_profiles",
-                                  "current", "search", "integration"};
+                                  "current", "scenarios", "search", "integration"};
     bool found = false;
     for (const char* k : known) found = found || std::string(child.name()) == k;
     if (!found) throw InputError(source + ": <" + std::string(child.name()) + ">: unknown element in <mission>");
@@ -227,7 +285,9 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
     m.start = read_point(start, m.region);
     const auto time_text = start.optional_text("time");
     if (time_text && !io::parse_finite_number(*time_text) && time_text->find('-') != std::string::npos &&
-        root.child("current").attribute("model").value() == std::string("netcdf")) {
+        (root.child("current") ? root.child("current") : root.child("scenarios").child("current"))
+                .attribute("model")
+                .value() == std::string("netcdf")) {
       m.time_origin_epoch = parse_iso8601_utc(*time_text, start.where("time"));
     } else {
       m.start_time = start.number_or("time", 0.0);
@@ -257,10 +317,24 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   if (m.vehicle.bottom_margin < 0.0) vehicle.fail("bottom_margin", "must be >= 0 (m)");
 
   if (root.child("dive_profiles")) read_dive_profiles(required_child(root, "dive_profiles", source), source, m);
-  read_current(required_child(root, "current", source), source, m);
-  if (m.geodetic && m.current.model != "netcdf") {
-    throw InputError(source + ": <current model=\"" + m.current.model +
-                     "\">: a geodetic (lon/lat) mission needs model=\"netcdf\"; the analytic models are cartesian");
+  if (root.child("scenarios")) {
+    if (root.child("current")) {
+      throw InputError(source + ": <mission>: give either <current> or <scenarios>, not both");
+    }
+    read_scenarios(required_child(root, "scenarios", source), source, m);
+  } else {
+    read_current(required_child(root, "current", source), source, m);
+  }
+  const auto check_geodetic = [&](const CurrentConfig& current) {
+    if (m.geodetic && current.model != "netcdf") {
+      throw InputError(source + ": <current model=\"" + current.model +
+                       "\">: a geodetic (lon/lat) mission needs model=\"netcdf\"; the analytic models are cartesian");
+    }
+  };
+  if (m.scenarios) {
+    for (const Scenario& scenario : m.scenarios->scenarios) check_geodetic(scenario.current);
+  } else {
+    check_geodetic(m.current);
   }
 
   if (root.child("search")) {

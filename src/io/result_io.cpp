@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <filesystem>
@@ -91,6 +92,27 @@ std::string result_xml(const PlanResult& r) {
   }
   set(summary, "legs", static_cast<int>(r.legs.size()));
 
+  if (r.scenarios) {
+    // <scenarios objective value legs_scenario [no_route_scenario]> with one
+    // <scenario name weight travel_time arrival_time> each (times absent when
+    // the route cannot be flown there).
+    const ScenarioSummary& sc = *r.scenarios;
+    pugi::xml_node node = root.append_child("scenarios");
+    set(node, "objective", sc.objective);
+    if (std::isfinite(sc.value)) set(node, "value", sc.value);
+    if (!sc.legs_scenario.empty()) set(node, "legs_scenario", sc.legs_scenario);
+    if (!sc.no_route_scenario.empty()) set(node, "no_route_scenario", sc.no_route_scenario);
+    for (const ScenarioTimes& t : sc.scenarios) {
+      pugi::xml_node s = node.append_child("scenario");
+      set(s, "name", t.name);
+      set(s, "weight", t.weight);
+      if (std::isfinite(t.arrival_time)) {
+        set(s, "travel_time", t.travel_time);
+        set(s, "arrival_time", t.arrival_time);
+      }
+    }
+  }
+
   pugi::xml_node stats = root.append_child("stats");
   set(stats, "algorithm", r.stats.algorithm);
   set(stats, "executor", r.stats.executor);
@@ -176,6 +198,21 @@ PlanResult read_result_xml(const std::string& path) {
   r.travel_time = summary.number_or("travel_time", infeasible_time);
   r.distance = summary.number_or("distance", 0.0);
 
+  if (const pugi::xml_node sc = root.child("scenarios")) {
+    const io::XmlElementReader sr(sc, path);
+    ScenarioSummary scenario_summary;
+    scenario_summary.objective = sr.optional_text("objective").value_or("worst");
+    scenario_summary.value = sr.number_or("value", infeasible_time);
+    scenario_summary.legs_scenario = sr.optional_text("legs_scenario").value_or("");
+    scenario_summary.no_route_scenario = sr.optional_text("no_route_scenario").value_or("");
+    for (const pugi::xml_node& s : sc.children("scenario")) {
+      const io::XmlElementReader t(s, path);
+      scenario_summary.scenarios.push_back({t.required_text("name"), t.number_or("weight", 1.0),
+                                   t.number_or("travel_time", infeasible_time),
+                                   t.number_or("arrival_time", infeasible_time)});
+    }
+    r.scenarios = std::move(scenario_summary);
+  }
   for (const pugi::xml_node& p : root.child("profiles").children("profile")) {
     const io::XmlElementReader pr(p, path);
     r.profiles.push_back({pr.required_number("climb_to"), pr.required_number("dive_to")});
@@ -258,6 +295,24 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                 {"total_seconds", r.stats.total_seconds}};
   if (cpu_seconds >= 0.0) j["stats"]["cpu_seconds"] = cpu_seconds;
   if (!r.infeasible_legs.empty()) j["infeasible_legs"] = r.infeasible_legs;
+  if (r.scenarios) {
+    const ScenarioSummary& sc = *r.scenarios;
+    j["objective"] = {{"kind", sc.objective}, {"value", finite_or_null(sc.value)}};
+    nlohmann::json list = nlohmann::json::array();
+    for (const ScenarioTimes& t : sc.scenarios) {
+      list.push_back({{"name", t.name},
+                      {"weight", t.weight},
+                      {"travel_time", finite_or_null(t.travel_time)},
+                      {"arrival_time", finite_or_null(t.arrival_time)}});
+    }
+    j["scenarios"] = std::move(list);
+    j["legs_scenario"] = sc.legs_scenario;
+    if (!sc.no_route_scenario.empty()) j["no_route_scenario"] = sc.no_route_scenario;
+    j["stats"]["labels_created"] = sc.labels_created;
+    j["stats"]["labels_expanded"] = sc.labels_expanded;
+    j["stats"]["nodes_labelled"] = sc.nodes_labelled;
+    j["stats"]["max_labels_per_node"] = sc.max_labels_per_node;
+  }
   if (!departures.empty()) {
     nlohmann::json sweep = nlohmann::json::array();
     for (const DepartureCandidate& c : departures) {

@@ -1,0 +1,165 @@
+// Robust planning over several forecast scenarios: one route (waypoints and one
+// dive profile per leg, what the glider is given) flown in K possible oceans,
+// chosen to minimise the latest arrival (worst) or the weighted mean arrival
+// (expected) over them.
+//
+// The search is a Pareto label-setting search on vectors of arrival times, one
+// per scenario (docs/design.md, "Robust routes over scenarios", says why it is
+// exact). Like search.hpp it knows nothing of fields: it sees a graph and a
+// ScenarioCostBatch, which flies (edge, profile) pairs in one scenario.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "auvplan/grid.hpp"
+#include "auvplan/mission.hpp"
+#include "auvplan/parallel.hpp"
+#include "auvplan/planner.hpp"
+#include "auvplan/search.hpp"
+#include "auvplan/traverse.hpp"
+
+namespace auvplan {
+
+/// One (edge, profile) pair to fly in one scenario.
+struct ScenarioEdgeTask {
+  NodeId from = no_node;
+  NodeId to = no_node;
+  std::uint32_t profile = 0;
+  double depart = 0.0;              // time units
+  double cutoff = infeasible_time;  // an arrival later than this may be reported infeasible (time units)
+};
+
+/// Flies batches of (edge, profile) pairs in one scenario.
+class ScenarioCostBatch {
+ public:
+  virtual ~ScenarioCostBatch() = default;
+  /// arrivals[i]: tasks[i].depart + its travel time in scenario `scenario`
+  /// with its profile; infeasible_time when it cannot be flown or would
+  /// arrive after its cut-off. Deterministic: the same tasks give bit-identical
+  /// arrivals however the work is spread.
+  virtual void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) = 0;
+};
+
+struct RobustSearchOptions {
+  ScenarioObjective objective = ScenarioObjective::worst;
+  std::vector<double> weights;        // one per scenario, summing to 1 (the expected objective)
+  std::size_t profiles = 1;           // profiles per edge
+  /// Lower bound on the remaining travel time (time units) of node v in
+  /// scenario k at [v * K + k], consistent in each scenario; empty: 0.
+  std::vector<double> lower_bounds;
+  /// Objective of a route known to exist (time units): candidates whose bound
+  /// exceeds it are pruned from the start. infeasible_time: none known.
+  double incumbent = infeasible_time;
+};
+
+struct RobustSearchStats {
+  std::uint64_t labels_created = 0;    // labels kept (neither dominated nor pruned when made)
+  std::uint64_t labels_expanded = 0;   // labels taken off the queue and expanded
+  std::uint64_t labels_superseded = 0; // labels removed later by a label that dominates them
+  std::uint64_t candidates = 0;        // (edge, profile) pairs flown in every scenario
+  std::uint64_t pruned_by_bound = 0;   // candidates whose bound could not beat the best route
+  std::uint64_t dominated = 0;         // candidates dominated by a label of their node
+  std::uint64_t batches = 0;           // batches handed to the ScenarioCostBatch
+  std::uint64_t evaluations = 0;       // (edge, profile, scenario) triples asked for
+  std::uint64_t nodes_labelled = 0;    // nodes that got at least one label
+  std::uint64_t max_labels_per_node = 0;  // most labels a node held at once (expanded ones included)
+  [[nodiscard]] double mean_labels_per_node() const noexcept {
+    return nodes_labelled == 0 ? 0.0 : static_cast<double>(labels_created) / static_cast<double>(nodes_labelled);
+  }
+};
+
+struct RobustSearchOutcome {
+  SearchStatus status = SearchStatus::no_route;
+  std::vector<NodeId> nodes;   // start ... goal
+  std::vector<int> profiles;   // profile of the edge into nodes[i] (profiles[0] = -1)
+  std::vector<double> times;   // arrival at nodes[i] in scenario k at [i * K + k] (time units)
+  double objective = infeasible_time;  // of the arrivals at the goal (time units)
+  RobustSearchStats stats;
+};
+
+/// The route from `start` to `goal` (leaving at depart[k] in scenario k) whose
+/// arrivals at the goal minimise the objective; one profile per edge, the same
+/// in every scenario. Exact on the graph when every (edge, profile) is FIFO in
+/// every scenario. Ties go to the label made first.
+[[nodiscard]] RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId goal,
+                                                std::span<const double> depart, ScenarioCostBatch& costs,
+                                                const RobustSearchOptions& options);
+
+/// The objective of a vector of arrivals (time units): their maximum (worst)
+/// or their weighted sum (expected); infeasible_time if any is.
+[[nodiscard]] double objective_value(ScenarioObjective objective, std::span<const double> weights,
+                                     std::span<const double> arrivals) noexcept;
+
+[[nodiscard]] const char* to_string(ScenarioObjective objective) noexcept;
+
+/// A ScenarioCostBatch over one traverser per scenario (all with the same
+/// profiles): serial, or threads (a oneTBB arena of config.workers threads).
+class ScenarioExecutor : public ScenarioCostBatch {
+ public:
+  /// Tasks name nodes at these positions (length units) until the next call.
+  virtual void begin_search(std::span<const Vec2> positions) = 0;
+  [[nodiscard]] virtual TraverseCounters counters() const = 0;
+  [[nodiscard]] virtual const ExecutorConfig& config() const = 0;
+};
+
+/// Serial and threads executors; mpi and hybrid are refused (InputError).
+[[nodiscard]] std::unique_ptr<ScenarioExecutor> make_scenario_executor(std::vector<const EdgeTraverser*> traversers,
+                                                                       const ExecutorConfig& config);
+
+struct ScenarioRequest {
+  std::optional<double> depart_time;       // overrides the mission's start time (time units)
+  ScenarioExecutor* executor = nullptr;    // null: a serial executor of the planner's own
+  /// Start from the first scenario's own optimum flown in every scenario as
+  /// the incumbent (prunes earlier; the route does not change).
+  bool incumbent = true;
+};
+
+/// Plans a mission with <scenarios>. Builds one Planner per scenario (each
+/// the mission with that scenario's current); the search runs on the first
+/// scenario's grid (a node on land in another scenario has no flyable edges
+/// there). Every scenario must give the same profile table.
+class ScenarioPlanner {
+ public:
+  /// Throws InputError when the mission has no <scenarios> or a scenario is invalid.
+  explicit ScenarioPlanner(Mission mission);
+  ~ScenarioPlanner();
+
+  /// The robust route. Its legs carry the times of the scenario that arrives
+  /// last (PlanResult::robust names it); status no_route, with the scenario
+  /// named, when no route can be flown in every scenario.
+  [[nodiscard]] PlanResult plan(const ScenarioRequest& request = {}) const;
+
+  /// Flies a route in every scenario. `profiles` (one per leg) commits the
+  /// profiles; empty: the profiles that minimise the objective on this route
+  /// (the robust search on the route alone). Throws InputError as Planner::evaluate.
+  [[nodiscard]] PlanResult evaluate(std::span<const Vec2> waypoints, std::span<const int> profiles,
+                                    const EvaluateOptions& options = {}) const;
+
+  [[nodiscard]] const Mission& mission() const noexcept { return mission_; }
+  [[nodiscard]] std::size_t scenario_count() const noexcept { return planners_.size(); }
+  /// The single-scenario planner of scenario k (its own optimum: scenario(k).plan()).
+  [[nodiscard]] const Planner& scenario(std::size_t k) const { return *planners_[k]; }
+  [[nodiscard]] const EdgeTraverser& traverser(std::size_t k) const { return planners_[k]->traverser(); }
+  [[nodiscard]] std::vector<const EdgeTraverser*> traversers() const;
+  [[nodiscard]] const std::vector<DiveProfile>& profiles() const noexcept { return planners_.front()->profiles(); }
+  [[nodiscard]] const std::vector<double>& weights() const noexcept { return weights_; }
+
+ private:
+  [[nodiscard]] PlanResult finish(const std::vector<Vec2>& positions, const std::vector<int>& profiles,
+                                  const std::vector<double>& times, double depart) const;
+
+  Mission mission_;
+  std::vector<std::unique_ptr<Planner>> planners_;
+  std::vector<double> weights_;
+};
+
+/// The mission as scenario k alone: <current> is that scenario's, no <scenarios>.
+[[nodiscard]] Mission scenario_mission(const Mission& mission, std::size_t k);
+
+}  // namespace auvplan

@@ -1,0 +1,320 @@
+// The planner over <scenarios>: one Planner per scenario, the robust search on
+// the first scenario's grid, and results with every scenario's times.
+#include <chrono>
+#include <cmath>
+
+#include "auvplan/error.hpp"
+#include "auvplan/scenarios.hpp"
+
+namespace auvplan {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A route as a graph: node i links to node i + 1 only.
+class ChainGraph final : public SearchGraph {
+ public:
+  explicit ChainGraph(std::size_t nodes) : nodes_(nodes) {}
+  std::size_t node_count() const override { return nodes_; }
+  std::size_t max_out_degree() const override { return 1; }
+  std::size_t out_edges(NodeId u, std::span<NodeId> heads) const override {
+    if (u + 1 >= nodes_) return 0;
+    heads[0] = u + 1;
+    return 1;
+  }
+
+ private:
+  std::size_t nodes_;
+};
+
+// A leg as Planner reports it: the band flown (clipped by the bottom), the
+// heading through water at departure and the mean ground speed.
+Leg make_leg(const EdgeTraverser& traverser, Vec2 from, Vec2 to, double depart, double arrive, int profile) {
+  Leg leg;
+  leg.from = from;
+  leg.to = to;
+  leg.depart = depart;
+  leg.arrive = arrive;
+  leg.profile = profile;
+  leg.length = norm(to - from);
+  if (profile < 0) return leg;
+  const auto index = static_cast<std::size_t>(profile);
+  const DiveProfile band = traverser.band_on_edge(from, to, index).value_or(traverser.profiles()[index]);
+  leg.climb_to = band.climb_to;
+  leg.dive_to = band.dive_to;
+  leg.ground_speed = std::isfinite(arrive) ? leg.length / (arrive - depart) : 0.0;
+  if (std::isfinite(depart)) leg.heading_deg = traverser.kinematics(from, to, from, depart, index).heading_deg;
+  return leg;
+}
+
+}  // namespace
+
+Mission scenario_mission(const Mission& mission, std::size_t k) {
+  if (!mission.scenarios || k >= mission.scenarios->scenarios.size()) {
+    throw Error(ErrorCode::internal, "scenario_mission: no such scenario");
+  }
+  Mission single = mission;
+  single.current = mission.scenarios->scenarios[k].current;
+  single.scenarios.reset();
+  return single;
+}
+
+ScenarioPlanner::ScenarioPlanner(Mission mission) : mission_(std::move(mission)) {
+  if (!mission_.scenarios) throw InputError(mission_.source + ": the mission has no <scenarios>");
+  const std::vector<Scenario>& scenarios = mission_.scenarios->scenarios;
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    planners_.push_back(std::make_unique<Planner>(scenario_mission(mission_, k)));
+    weights_.push_back(scenarios[k].weight);
+    const std::vector<DiveProfile>& mine = planners_.back()->profiles();
+    const std::vector<DiveProfile>& first = planners_.front()->profiles();
+    bool same = mine.size() == first.size();
+    for (std::size_t p = 0; same && p < mine.size(); ++p) {
+      same = mine[p].climb_to == first[p].climb_to && mine[p].dive_to == first[p].dive_to;
+    }
+    if (!same) {
+      throw InputError(scenarios[k].current.source +
+                       ": its depth range gives another dive-profile table than the first scenario's; "
+                       "give the mission a <dive_profiles> element");
+    }
+  }
+}
+
+ScenarioPlanner::~ScenarioPlanner() = default;
+
+std::vector<const EdgeTraverser*> ScenarioPlanner::traversers() const {
+  std::vector<const EdgeTraverser*> out;
+  for (const auto& p : planners_) out.push_back(&p->traverser());
+  return out;
+}
+
+PlanResult ScenarioPlanner::finish(const std::vector<Vec2>& positions, const std::vector<int>& profiles,
+                                   const std::vector<double>& times, double depart) const {
+  const std::size_t K = planners_.size();
+  const std::vector<Scenario>& scenarios = mission_.scenarios->scenarios;
+  PlanResult result;
+  result.mission_name = mission_.name;
+  if (mission_.geodetic) result.geo = GeoReference{mission_.geodetic->origin, mission_.geodetic->start_epoch};
+  result.depart_time = depart;
+  result.profiles = planners_.front()->profiles();
+  ScenarioSummary summary;
+  summary.objective = to_string(mission_.scenarios->objective);
+  std::vector<double> arrivals(K);
+  const std::size_t last = positions.size() - 1;
+  std::size_t latest = 0;
+  for (std::size_t k = 0; k < K; ++k) {
+    arrivals[k] = times[last * K + k];
+    summary.scenarios.push_back({scenarios[k].name, scenarios[k].weight, arrivals[k] - depart, arrivals[k]});
+    if (arrivals[k] > arrivals[latest]) latest = k;
+  }
+  summary.value = objective_value(mission_.scenarios->objective, weights_, arrivals);
+  summary.legs_scenario = scenarios[latest].name;
+  const EdgeTraverser& traverser = *traversers()[latest];
+  for (std::size_t i = 0; i + 1 < positions.size(); ++i) {
+    const double t0 = times[i * K + latest];
+    const double t1 = times[(i + 1) * K + latest];
+    result.legs.push_back(make_leg(traverser, positions[i], positions[i + 1], t0, t1, profiles[i]));
+    result.distance += result.legs.back().length;
+    if (std::isfinite(t0) && !std::isfinite(t1) && result.infeasible_legs.empty()) result.infeasible_legs.push_back(i);
+  }
+  result.arrival_time = arrivals[latest];
+  result.travel_time = arrivals[latest] - depart;
+  result.status = std::isfinite(summary.value) ? SearchStatus::ok : SearchStatus::no_route;
+  result.scenarios = std::move(summary);
+  return result;
+}
+
+PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
+  const auto t_total = std::chrono::steady_clock::now();
+  const std::size_t K = planners_.size();
+  const Grid& grid = planners_.front()->grid();
+  const double depart = request.depart_time.value_or(mission_.start_time);
+
+  RobustSearchOptions options;
+  options.objective = mission_.scenarios->objective;
+  options.weights = weights_;
+  options.profiles = profiles().size();
+  if (mission_.search.algorithm == SearchAlgorithm::astar) {
+    // As the plain search: distance / (V + speed bound), per scenario.
+    const Vec2 goal = grid.position(grid.goal());
+    options.lower_bounds.resize(grid.node_count() * K);
+    for (std::size_t k = 0; k < K; ++k) {
+      const double fastest = mission_.vehicle.speed + planners_[k]->field().speed_bound(mission_.region);
+      for (NodeId v = 0; v < grid.node_count(); ++v) {
+        options.lower_bounds[static_cast<std::size_t>(v) * K + k] = norm(goal - grid.position(v)) / fastest;
+      }
+    }
+  }
+
+  std::unique_ptr<ScenarioExecutor> own_executor;
+  ScenarioExecutor* executor = request.executor;
+  if (executor == nullptr) {
+    own_executor = make_scenario_executor(traversers(), ExecutorConfig{});
+    executor = own_executor.get();
+  }
+  const TraverseCounters before = executor->counters();
+
+  std::vector<Vec2> positions(grid.node_count());
+  for (NodeId v = 0; v < grid.node_count(); ++v) positions[v] = grid.position(v);
+  executor->begin_search(positions);
+
+  if (request.incumbent && K > 1) {
+    // The scenarios' own optima in turn, until one can be flown in all.
+    for (std::size_t j = 0; j < K && !(options.incumbent < infeasible_time); ++j) {
+      PlanRequest single;
+      single.depart_time = depart;
+      const PlanResult own = planners_[j]->plan(single);
+      if (own.status != SearchStatus::ok) break;  // then no robust route exists either
+      const std::vector<Vec2> route = route_positions(own);
+      std::vector<int> legs;
+      for (const Leg& leg : own.legs) legs.push_back(leg.profile);
+      std::vector<double> arrivals;
+      for (std::size_t k = 0; k < K; ++k) arrivals.push_back(simulate_route(traverser(k), route, legs, depart).back());
+      options.incumbent = objective_value(options.objective, weights_, arrivals);
+    }
+  }
+
+  const std::vector<double> departs(K, depart);
+  const auto t_search = std::chrono::steady_clock::now();
+  const RobustSearchOutcome found = robust_search(grid, grid.start(), grid.goal(), departs, *executor, options);
+  const double search_seconds = seconds_since(t_search);
+
+  PlanResult result;
+  if (found.status == SearchStatus::ok) {
+    std::vector<Vec2> route;
+    for (const NodeId v : found.nodes) route.push_back(grid.position(v));
+    result = finish(route, std::vector<int>(found.profiles.begin() + 1, found.profiles.end()), found.times, depart);
+  } else {
+    result.mission_name = mission_.name;
+    if (mission_.geodetic) result.geo = GeoReference{mission_.geodetic->origin, mission_.geodetic->start_epoch};
+    result.depart_time = depart;
+    result.profiles = profiles();
+    result.arrival_time = result.travel_time = infeasible_time;
+    ScenarioSummary summary;
+    summary.objective = to_string(mission_.scenarios->objective);
+    for (const Scenario& s : mission_.scenarios->scenarios) summary.scenarios.push_back({s.name, s.weight});
+    // Name the first scenario in which not even its own optimum exists.
+    for (std::size_t k = 0; k < K && summary.no_route_scenario.empty(); ++k) {
+      PlanRequest single;
+      single.depart_time = depart;
+      if (planners_[k]->plan(single).status != SearchStatus::ok) {
+        summary.no_route_scenario = mission_.scenarios->scenarios[k].name;
+      }
+    }
+    result.scenarios = std::move(summary);
+  }
+  ScenarioSummary& summary = *result.scenarios;
+  summary.labels_created = found.stats.labels_created;
+  summary.labels_expanded = found.stats.labels_expanded;
+  summary.nodes_labelled = found.stats.nodes_labelled;
+  summary.max_labels_per_node = found.stats.max_labels_per_node;
+  const TraverseCounters after = executor->counters();
+  result.stats.nodes_expanded = found.stats.labels_expanded;
+  result.stats.edges_evaluated = found.stats.evaluations;
+  result.stats.dispatch_rounds = found.stats.batches;
+  result.stats.profile_evaluations = after.profile_evaluations - before.profile_evaluations;
+  result.stats.integration_steps = after.integration_steps - before.integration_steps;
+  result.stats.grid_nodes = grid.node_count();
+  result.stats.nodes_dropped = grid.blocked_vertices();
+  result.stats.algorithm = std::string(to_string(mission_.search.algorithm)) + "-pareto";
+  result.stats.executor = to_string(executor->config().kind);
+  result.stats.workers = executor->config().kind == ExecutorKind::serial ? 1 : executor->config().workers;
+  result.stats.search_seconds = search_seconds;
+  result.stats.total_seconds = seconds_since(t_total);
+  return result;
+}
+
+PlanResult ScenarioPlanner::evaluate(std::span<const Vec2> waypoints, std::span<const int> profiles,
+                                     const EvaluateOptions& options) const {
+  const auto t_total = std::chrono::steady_clock::now();
+  const std::size_t K = planners_.size();
+  if (options.fixed_profile) {
+    throw InputError("evaluate --profile: not available for missions with <scenarios> (the route's own or the "
+                     "robust profiles are flown)");
+  }
+  // Each scenario's own evaluation checks the waypoints (region, water) with
+  // the usual messages, and says whether the route can be flown there at all.
+  std::vector<PlanResult> own;
+  for (std::size_t k = 0; k < K; ++k) own.push_back(planners_[k]->evaluate(waypoints, options));
+  const double depart = options.depart_time.value_or(mission_.start_time);
+  const std::string source = options.source.empty() ? std::string("route") : options.source;
+  const std::size_t P = planners_.front()->profiles().size();
+  const std::vector<Vec2> positions(waypoints.begin(), waypoints.end());
+
+  std::vector<int> legs(profiles.begin(), profiles.end());
+  std::vector<double> times(positions.size() * K, infeasible_time);
+  std::uint64_t evaluations = 0;
+  TraverseCounters counters;
+  if (!legs.empty()) {
+    if (legs.size() + 1 != positions.size()) {
+      throw InputError(source + ": " + std::to_string(legs.size()) + " leg profiles for " +
+                       std::to_string(positions.size() - 1) + " legs");
+    }
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      if (legs[i] < 0 || static_cast<std::size_t>(legs[i]) >= P) {
+        throw InputError(source + ": leg " + std::to_string(i + 1) + " has profile " + std::to_string(legs[i]) +
+                         ", not one of the mission's " + std::to_string(P) + " profiles");
+      }
+    }
+    for (std::size_t k = 0; k < K; ++k) {
+      const std::vector<double> t = simulate_route(traverser(k), positions, legs, depart);
+      for (std::size_t i = 0; i < t.size(); ++i) times[i * K + k] = t[i];
+    }
+    evaluations = legs.size() * K;
+  } else {
+    // The profiles that minimise the objective on this route: the robust
+    // search on the route alone.
+    const ChainGraph chain(positions.size());
+    const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(traversers(), ExecutorConfig{});
+    executor->begin_search(positions);
+    RobustSearchOptions search;
+    search.objective = mission_.scenarios->objective;
+    search.weights = weights_;
+    search.profiles = P;
+    const std::vector<double> departs(K, depart);
+    const RobustSearchOutcome found =
+        robust_search(chain, 0, static_cast<NodeId>(positions.size() - 1), departs, *executor, search);
+    counters = executor->counters();
+    evaluations = found.stats.evaluations;
+    if (found.status == SearchStatus::ok) {
+      legs.assign(found.profiles.begin() + 1, found.profiles.end());
+      times = found.times;
+    } else {
+      // No one profile per leg serves every scenario: report the first
+      // scenario that cannot fly the route, with its own best profiles.
+      std::size_t worst = 0;
+      for (std::size_t k = 0; k < K; ++k) {
+        if (own[k].status != SearchStatus::ok) {
+          worst = k;
+          break;
+        }
+      }
+      const bool cannot_fly = own[worst].status != SearchStatus::ok;
+      PlanResult result = std::move(own[worst]);
+      ScenarioSummary summary;
+      summary.objective = to_string(mission_.scenarios->objective);
+      for (std::size_t k = 0; k < K; ++k) {
+        const Scenario& s = mission_.scenarios->scenarios[k];
+        summary.scenarios.push_back({s.name, s.weight});
+      }
+      summary.legs_scenario = mission_.scenarios->scenarios[worst].name;
+      if (cannot_fly) summary.no_route_scenario = summary.legs_scenario;
+      result.status = SearchStatus::no_route;
+      result.arrival_time = result.travel_time = infeasible_time;
+      result.scenarios = std::move(summary);
+      result.stats.total_seconds = seconds_since(t_total);
+      return result;
+    }
+  }
+  PlanResult result = finish(positions, legs, times, depart);
+  if (result.status != SearchStatus::ok) result.scenarios->no_route_scenario = result.scenarios->legs_scenario;
+  result.stats.algorithm = "evaluate";
+  result.stats.edges_evaluated = evaluations;
+  result.stats.profile_evaluations = counters.profile_evaluations;
+  result.stats.integration_steps = counters.integration_steps;
+  result.stats.total_seconds = seconds_since(t_total);
+  return result;
+}
+
+}  // namespace auvplan

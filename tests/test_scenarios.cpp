@@ -1,0 +1,566 @@
+// Tests of robust planning over scenarios (auvplan/scenarios.hpp): the Pareto
+// search against brute force over all simple paths and profile choices on
+// random graphs, one scenario and identical scenarios against the plain
+// planner bit for bit, re-simulation of the committed route, executors, the
+// mission reader's <scenarios>, and the command line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <queue>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "auvplan/error.hpp"
+#include "auvplan/io.hpp"
+#include "auvplan/mission.hpp"
+#include "auvplan/planner.hpp"
+#include "auvplan/scenarios.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using namespace auvplan;
+using auvplan::testing::CliRun;
+using auvplan::testing::contains;
+using auvplan::testing::describe;
+using auvplan::testing::run_cli;
+using auvplan::testing::source_path;
+using auvplan::testing::TempDir;
+using auvplan::testing::test_seed;
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------------------
+// Random graphs with FIFO arrival functions per (edge, profile, scenario).
+// ---------------------------------------------------------------------------
+
+class TestGraph final : public SearchGraph {
+ public:
+  explicit TestGraph(std::size_t n) : adjacency_(n) {}
+  void add_edge(NodeId u, NodeId v) { adjacency_[u].push_back(v); }
+  std::size_t node_count() const override { return adjacency_.size(); }
+  std::size_t max_out_degree() const override {
+    std::size_t d = 1;
+    for (const auto& heads : adjacency_) d = std::max(d, heads.size());
+    return d;
+  }
+  std::size_t out_edges(NodeId u, std::span<NodeId> heads) const override {
+    std::copy(adjacency_[u].begin(), adjacency_[u].end(), heads.begin());
+    return adjacency_[u].size();
+  }
+  [[nodiscard]] const std::vector<NodeId>& heads(NodeId u) const { return adjacency_[u]; }
+
+ private:
+  std::vector<std::vector<NodeId>> adjacency_;
+};
+
+// arrive = t + a + b sin^2(w t) with |b w| < 1: FIFO, and at least a - |b| > 0
+// later; or never (infeasible).
+struct Wave {
+  double a = 1.0;
+  double b = 0.0;
+  double w = 0.0;
+  bool feasible = true;
+  [[nodiscard]] double arrive(double t) const {
+    if (!feasible) return inf;
+    const double s = std::sin(w * t);
+    return t + a + b * s * s;
+  }
+};
+
+class TestCosts final : public ScenarioCostBatch {
+ public:
+  TestCosts(std::size_t scenarios, std::size_t profiles) : K_(scenarios), P_(profiles) {}
+  void set(NodeId u, NodeId v, std::size_t p, std::size_t k, Wave f) { functions_[{u, v, p * K_ + k}] = f; }
+  [[nodiscard]] double arrive(NodeId u, NodeId v, std::size_t p, std::size_t k, double t) const {
+    return functions_.at({u, v, p * K_ + k}).arrive(t);
+  }
+  void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const double a = arrive(tasks[i].from, tasks[i].to, tasks[i].profile, scenario, tasks[i].depart);
+      arrivals[i] = a > tasks[i].cutoff ? inf : a;  // the cut-off is honoured, as the traverser does
+    }
+  }
+
+ private:
+  struct Key {
+    NodeId u, v;
+    std::size_t pk;
+    bool operator<(const Key& o) const { return std::tie(u, v, pk) < std::tie(o.u, o.v, o.pk); }
+  };
+  std::size_t K_, P_;
+  std::map<Key, Wave> functions_;
+};
+
+struct RandomCase {
+  std::size_t n = 0, K = 0, P = 0;
+  TestGraph graph{1};
+  TestCosts costs{1, 1};
+  std::vector<double> weights;
+  std::vector<double> bounds;  // [v * K + k], consistent
+};
+
+RandomCase make_case(std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> nodes(4, 7), scen(1, 3), prof(1, 3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  RandomCase c;
+  c.n = static_cast<std::size_t>(nodes(rng));
+  c.K = static_cast<std::size_t>(scen(rng));
+  c.P = static_cast<std::size_t>(prof(rng));
+  c.graph = TestGraph(c.n);
+  c.costs = TestCosts(c.K, c.P);
+  std::vector<std::vector<double>> min_cost(c.K, std::vector<double>(c.n * c.n, inf));
+  for (NodeId u = 0; u < c.n; ++u) {
+    for (NodeId v = 0; v < c.n; ++v) {
+      if (u == v || unit(rng) > 0.55) continue;
+      c.graph.add_edge(u, v);
+      for (std::size_t p = 0; p < c.P; ++p) {
+        for (std::size_t k = 0; k < c.K; ++k) {
+          Wave f;
+          f.a = 0.5 + 2.0 * unit(rng);
+          f.w = 0.2 + 2.0 * unit(rng);
+          f.b = (unit(rng) - 0.5) * std::min(0.8, 0.9 / f.w);
+          f.feasible = unit(rng) > 0.15;
+          c.costs.set(u, v, p, k, f);
+          if (f.feasible) min_cost[k][u * c.n + v] = std::min(min_cost[k][u * c.n + v], f.a - std::abs(f.b));
+        }
+      }
+    }
+  }
+  double total = 0.0;
+  for (std::size_t k = 0; k < c.K; ++k) {
+    c.weights.push_back(0.2 + unit(rng));
+    total += c.weights.back();
+  }
+  for (double& w : c.weights) w /= total;
+  // Exact shortest lower-bound distances to the goal (n - 1): consistent.
+  c.bounds.assign(c.n * c.K, inf);
+  for (std::size_t k = 0; k < c.K; ++k) {
+    std::vector<double> d(c.n, inf);
+    d[c.n - 1] = 0.0;
+    for (std::size_t round = 0; round < c.n; ++round) {
+      for (NodeId u = 0; u < c.n; ++u) {
+        for (NodeId v = 0; v < c.n; ++v) d[u] = std::min(d[u], min_cost[k][u * c.n + v] + d[v]);
+      }
+    }
+    // Nodes that cannot reach the goal get a large finite bound (any works).
+    for (NodeId v = 0; v < c.n; ++v) c.bounds[v * c.K + k] = std::isfinite(d[v]) ? d[v] : 1e9;
+  }
+  return c;
+}
+
+// The best objective over every simple path and every profile per edge.
+double brute_force(const RandomCase& c, ScenarioObjective objective, std::span<const double> depart) {
+  double best = inf;
+  std::vector<NodeId> path{0};
+  std::vector<char> on_path(c.n, 0);
+  on_path[0] = 1;
+  std::vector<double> arrivals(depart.begin(), depart.end());
+  const auto walk = [&](auto&& self, NodeId u, const std::vector<double>& at) -> void {
+    if (u == c.n - 1) {
+      best = std::min(best, objective_value(objective, c.weights, at));
+      return;
+    }
+    for (const NodeId v : c.graph.heads(u)) {
+      if (on_path[v]) continue;
+      for (std::size_t p = 0; p < c.P; ++p) {
+        std::vector<double> next(c.K);
+        bool ok = true;
+        for (std::size_t k = 0; k < c.K && ok; ++k) {
+          next[k] = c.costs.arrive(u, v, p, k, at[k]);
+          ok = std::isfinite(next[k]);
+        }
+        if (!ok) continue;
+        on_path[v] = 1;
+        self(self, v, next);
+        on_path[v] = 0;
+      }
+    }
+  };
+  walk(walk, 0, arrivals);
+  return best;
+}
+
+// Flies the outcome's route again, profile by profile, in every scenario.
+std::vector<double> refly(const RandomCase& c, const RobustSearchOutcome& o, std::span<const double> depart) {
+  std::vector<double> at(depart.begin(), depart.end());
+  for (std::size_t i = 1; i < o.nodes.size(); ++i) {
+    for (std::size_t k = 0; k < c.K; ++k) {
+      at[k] = c.costs.arrive(o.nodes[i - 1], o.nodes[i], static_cast<std::size_t>(o.profiles[i]), k, at[k]);
+    }
+  }
+  return at;
+}
+
+TEST(RobustSearch, EqualsBruteForceOverAllSimplePathsForBothObjectives) {
+  const std::uint64_t seed = test_seed();
+  SCOPED_TRACE("AUVPLAN_TEST_SEED=" + std::to_string(seed));
+  std::mt19937_64 rng(seed);
+  int routes = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    RandomCase c = make_case(rng);
+    std::vector<double> depart(c.K);
+    for (std::size_t k = 0; k < c.K; ++k) depart[k] = 0.3 * static_cast<double>(k) + 0.1 * trial;
+    for (const ScenarioObjective objective : {ScenarioObjective::worst, ScenarioObjective::expected}) {
+      const double expected = brute_force(c, objective, depart);
+      for (const bool bounded : {false, true}) {
+        SCOPED_TRACE("trial " + std::to_string(trial) + " K=" + std::to_string(c.K) + " P=" + std::to_string(c.P) +
+                     " objective " + to_string(objective) + (bounded ? " A*" : " Dijkstra"));
+        RobustSearchOptions options;
+        options.objective = objective;
+        options.weights = c.weights;
+        options.profiles = c.P;
+        if (bounded) options.lower_bounds = c.bounds;
+        const RobustSearchOutcome o =
+            robust_search(c.graph, 0, static_cast<NodeId>(c.n - 1), depart, c.costs, options);
+        if (!std::isfinite(expected)) {
+          EXPECT_EQ(o.status, SearchStatus::no_route);
+          continue;
+        }
+        ASSERT_EQ(o.status, SearchStatus::ok);
+        ++routes;
+        EXPECT_EQ(o.objective, expected);
+        // The route is a route of the graph and flies to exactly its times.
+        ASSERT_EQ(o.nodes.front(), 0u);
+        ASSERT_EQ(o.nodes.back(), c.n - 1);
+        const std::vector<double> again = refly(c, o, depart);
+        for (std::size_t k = 0; k < c.K; ++k) EXPECT_EQ(again[k], o.times[(o.nodes.size() - 1) * c.K + k]);
+        EXPECT_EQ(objective_value(objective, c.weights, again), expected);
+        // An incumbent equal to the optimum prunes but still finds it.
+        options.incumbent = expected;
+        const RobustSearchOutcome with_incumbent =
+            robust_search(c.graph, 0, static_cast<NodeId>(c.n - 1), depart, c.costs, options);
+        ASSERT_EQ(with_incumbent.status, SearchStatus::ok);
+        EXPECT_EQ(with_incumbent.objective, expected);
+        EXPECT_LE(with_incumbent.stats.labels_created, o.stats.labels_created);
+      }
+    }
+  }
+  EXPECT_GT(routes, 100);  // the cases are not all without a route
+}
+
+// ---------------------------------------------------------------------------
+// Missions: one scenario and identical scenarios are the plain planner.
+// ---------------------------------------------------------------------------
+
+Mission with_scenarios(Mission m, std::vector<CurrentConfig> currents, ScenarioObjective objective) {
+  ScenarioSet set;
+  set.objective = objective;
+  for (std::size_t k = 0; k < currents.size(); ++k) {
+    set.scenarios.push_back({"s" + std::to_string(k + 1), 1.0 / static_cast<double>(currents.size()), currents[k]});
+  }
+  m.scenarios = set;
+  return m;
+}
+
+// Same legs, bit for bit; `one_time`: every scenario's arrival is the plain one too.
+void expect_same_route(const PlanResult& plain, const PlanResult& robust, bool one_time = true) {
+  ASSERT_EQ(plain.status, SearchStatus::ok);
+  ASSERT_EQ(robust.status, SearchStatus::ok);
+  ASSERT_EQ(plain.legs.size(), robust.legs.size());
+  for (std::size_t i = 0; i < plain.legs.size(); ++i) {
+    SCOPED_TRACE("leg " + std::to_string(i));
+    EXPECT_EQ(plain.legs[i].from, robust.legs[i].from);
+    EXPECT_EQ(plain.legs[i].to, robust.legs[i].to);
+    EXPECT_EQ(plain.legs[i].profile, robust.legs[i].profile);
+    EXPECT_EQ(plain.legs[i].depart, robust.legs[i].depart);
+    EXPECT_EQ(plain.legs[i].arrive, robust.legs[i].arrive);
+    EXPECT_EQ(plain.legs[i].heading_deg, robust.legs[i].heading_deg);
+  }
+  EXPECT_EQ(plain.arrival_time, robust.arrival_time);
+  if (!one_time) return;
+  for (const ScenarioTimes& t : robust.scenarios->scenarios) EXPECT_EQ(t.arrival_time, plain.arrival_time);
+  EXPECT_EQ(robust.scenarios->value, plain.arrival_time);
+}
+
+TEST(ScenarioPlanner, OneScenarioIsThePlainPlannerBitForBit) {
+  const Mission mission = read_mission(source_path("tests/data/paper-coarse.xml"));
+  const PlanResult plain = Planner(mission).plan();
+  for (const ScenarioObjective objective : {ScenarioObjective::worst, ScenarioObjective::expected}) {
+    for (const SearchAlgorithm algorithm : {SearchAlgorithm::astar, SearchAlgorithm::dijkstra}) {
+      SCOPED_TRACE(std::string(to_string(objective)) + " " + to_string(algorithm));
+      Mission m = with_scenarios(mission, {mission.current}, objective);
+      m.search.algorithm = algorithm;
+      Mission single = mission;
+      single.search.algorithm = algorithm;
+      expect_same_route(Planner(single).plan(), ScenarioPlanner(m).plan());
+    }
+  }
+  EXPECT_GT(plain.legs.size(), 3u);
+}
+
+TEST(ScenarioPlanner, IdenticalScenariosAreThePlainPlannerBitForBit) {
+  const Mission mission = read_mission(source_path("tests/data/paper-coarse.xml"));
+  const PlanResult plain = Planner(mission).plan();
+  // Worst of three; the expected objective with two weights of 1/2 (exact in binary).
+  expect_same_route(plain, ScenarioPlanner(with_scenarios(mission, {mission.current, mission.current, mission.current},
+                                                          ScenarioObjective::worst))
+                               .plan());
+  expect_same_route(plain, ScenarioPlanner(with_scenarios(mission, {mission.current, mission.current},
+                                                          ScenarioObjective::expected))
+                               .plan());
+  ScenarioRequest no_incumbent;
+  no_incumbent.incumbent = false;
+  expect_same_route(plain, ScenarioPlanner(with_scenarios(mission, {mission.current, mission.current, mission.current},
+                                                          ScenarioObjective::worst))
+                               .plan(no_incumbent));
+}
+
+// ---------------------------------------------------------------------------
+// Three variants of the jet (tests/data/scenarios/paper-coarse-k3.xml).
+// ---------------------------------------------------------------------------
+
+class ThreeJets : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    planner_ = new ScenarioPlanner(read_mission(source_path("tests/data/scenarios/paper-coarse-k3.xml")));
+    result_ = new PlanResult(planner_->plan());
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete planner_;
+  }
+  static ScenarioPlanner* planner_;
+  static PlanResult* result_;
+};
+ScenarioPlanner* ThreeJets::planner_ = nullptr;
+PlanResult* ThreeJets::result_ = nullptr;
+
+TEST_F(ThreeJets, EachScenariosTimeIsTheCommittedRouteReflownThere) {
+  const PlanResult& r = *result_;
+  ASSERT_EQ(r.status, SearchStatus::ok);
+  ASSERT_EQ(r.scenarios->scenarios.size(), 3u);
+  const std::vector<Vec2> route = route_positions(r);
+  std::vector<int> profiles;
+  for (const Leg& leg : r.legs) profiles.push_back(leg.profile);
+  double worst = -inf;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::vector<double> times = simulate_route(planner_->traverser(k), route, profiles, r.depart_time);
+    EXPECT_EQ(times.back(), r.scenarios->scenarios[k].arrival_time) << r.scenarios->scenarios[k].name;
+    worst = std::max(worst, times.back());
+  }
+  EXPECT_EQ(r.scenarios->value, worst);
+  EXPECT_EQ(r.arrival_time, worst);  // the legs show the scenario that arrives last
+  // The legs' times are that scenario's, leg by leg.
+  std::size_t latest = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (r.scenarios->scenarios[k].name == r.scenarios->legs_scenario) latest = k;
+  }
+  const std::vector<double> times = simulate_route(planner_->traverser(latest), route, profiles, r.depart_time);
+  for (std::size_t i = 0; i < r.legs.size(); ++i) EXPECT_EQ(r.legs[i].arrive, times[i + 1]);
+}
+
+TEST_F(ThreeJets, NoLaterInTheWorstCaseThanAnyScenariosOwnOptimumFlownInAll) {
+  const PlanResult& r = *result_;
+  ASSERT_EQ(r.status, SearchStatus::ok);
+  for (std::size_t j = 0; j < 3; ++j) {
+    const PlanResult own = planner_->scenario(j).plan();
+    ASSERT_EQ(own.status, SearchStatus::ok);
+    std::vector<int> profiles;
+    for (const Leg& leg : own.legs) profiles.push_back(leg.profile);
+    const PlanResult flown = planner_->evaluate(route_positions(own), profiles);
+    EXPECT_LE(r.scenarios->value, flown.scenarios->value) << "own optimum of scenario " << j;
+    // In its own scenario that route is at least as fast as the robust one.
+    EXPECT_LE(own.arrival_time, r.scenarios->scenarios[j].arrival_time);
+    EXPECT_EQ(flown.scenarios->scenarios[j].arrival_time, own.arrival_time);
+  }
+}
+
+TEST_F(ThreeJets, EvaluatingTheRobustRouteWithItsProfilesReproducesItBitForBit) {
+  const PlanResult& r = *result_;
+  std::vector<int> profiles;
+  for (const Leg& leg : r.legs) profiles.push_back(leg.profile);
+  const PlanResult again = planner_->evaluate(route_positions(r), profiles);
+  ASSERT_EQ(again.status, SearchStatus::ok);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(again.scenarios->scenarios[k].arrival_time, r.scenarios->scenarios[k].arrival_time);
+  }
+  // Without profiles, the best profiles for this route are chosen: no worse.
+  const PlanResult chosen = planner_->evaluate(route_positions(r), {});
+  ASSERT_EQ(chosen.status, SearchStatus::ok);
+  EXPECT_LE(chosen.scenarios->value, r.scenarios->value);
+}
+
+TEST_F(ThreeJets, ThreadsExecutorIsBitIdenticalToSerial) {
+  ExecutorConfig config;
+  config.kind = ExecutorKind::threads;
+  config.workers = 2;
+  const std::unique_ptr<ScenarioExecutor> threads = make_scenario_executor(planner_->traversers(), config);
+  ScenarioRequest request;
+  request.executor = threads.get();
+  const PlanResult t = planner_->plan(request);
+  expect_same_route(*result_, t, false);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(t.scenarios->scenarios[k].arrival_time, result_->scenarios->scenarios[k].arrival_time);
+  }
+  EXPECT_EQ(t.stats.profile_evaluations, result_->stats.profile_evaluations);
+  EXPECT_EQ(t.stats.integration_steps, result_->stats.integration_steps);
+  EXPECT_EQ(t.scenarios->labels_created, result_->scenarios->labels_created);
+}
+
+TEST(ScenarioPlanner, TheIncumbentChangesTheWorkNotTheRoute) {
+  const ScenarioPlanner planner(read_mission(source_path("tests/data/scenarios/small-k3.xml")));
+  const PlanResult with = planner.plan();
+  ScenarioRequest request;
+  request.incumbent = false;
+  const PlanResult without = planner.plan(request);
+  ASSERT_EQ(with.status, SearchStatus::ok);
+  expect_same_route(with, without, false);
+  EXPECT_EQ(without.scenarios->value, with.scenarios->value);
+  EXPECT_GE(without.scenarios->labels_created, with.scenarios->labels_created);
+}
+
+TEST(ScenarioPlanner, ExpectedObjectiveIsNoWorseThanTheWorstCaseRouteOnAverage) {
+  Mission m = read_mission(source_path("tests/data/scenarios/small-k3.xml"));
+  const PlanResult worst = ScenarioPlanner(m).plan();
+  m.scenarios->objective = ScenarioObjective::expected;
+  const ScenarioPlanner planner(m);
+  const PlanResult expected = planner.plan();
+  ASSERT_EQ(worst.status, SearchStatus::ok);
+  ASSERT_EQ(expected.status, SearchStatus::ok);
+  std::vector<int> profiles;
+  for (const Leg& leg : worst.legs) profiles.push_back(leg.profile);
+  const PlanResult worst_flown = planner.evaluate(route_positions(worst), profiles);
+  EXPECT_LE(expected.scenarios->value, worst_flown.scenarios->value);
+  double mean = 0.0;
+  for (const ScenarioTimes& t : expected.scenarios->scenarios) mean += t.weight * t.arrival_time;
+  EXPECT_EQ(mean, expected.scenarios->value);
+}
+
+TEST(ScenarioPlanner, NoRouteInOneScenarioIsNoRouteNamingIt) {
+  const ScenarioPlanner planner(read_mission(source_path("tests/data/scenarios/no-route-scenario.xml")));
+  const PlanResult r = planner.plan();
+  EXPECT_EQ(r.status, SearchStatus::no_route);
+  ASSERT_TRUE(r.scenarios.has_value());
+  EXPECT_EQ(r.scenarios->no_route_scenario, "westward-gale");
+  EXPECT_TRUE(r.legs.empty());
+}
+
+// ---------------------------------------------------------------------------
+// The mission reader and the command line.
+// ---------------------------------------------------------------------------
+
+TEST(ScenarioMission, ReadsNamesWeightsAndTheObjective) {
+  const Mission m = read_mission(source_path("examples/robust-meandering-jet.xml"));
+  ASSERT_TRUE(m.scenarios.has_value());
+  ASSERT_EQ(m.scenarios->scenarios.size(), 3u);
+  double total = 0.0;
+  for (const Scenario& s : m.scenarios->scenarios) total += s.weight;
+  EXPECT_NEAR(total, 1.0, 1e-15);
+  EXPECT_EQ(m.current.model, m.scenarios->scenarios.front().current.model);
+}
+
+struct BadScenarioCase {
+  std::string file;
+  std::vector<std::string> expected;
+};
+
+TEST(ScenarioMission, BadScenariosExitTwoNamingTheProblem) {
+  const std::vector<BadScenarioCase> cases = {
+      {"bad-one-child.xml", {"<scenarios objective=\"worst\">", "two or more <current>", "found 1"}},
+      {"bad-unknown-objective.xml", {"<scenarios objective=\"best\">", "unknown objective", "worst expected"}},
+      {"bad-negative-weight.xml", {"<current weight=\"-1\">", "must be > 0"}},
+      {"bad-current-and-scenarios.xml", {"either <current> or <scenarios>"}},
+  };
+  for (const BadScenarioCase& c : cases) {
+    SCOPED_TRACE(c.file);
+    const TempDir dir;
+    const CliRun r = run_cli({"plan", source_path("tests/data/scenarios/" + c.file), "--json", "-o", dir.file("r.xml")});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_TRUE(dir.entries().empty());
+    for (const std::string& part : c.expected) EXPECT_TRUE(contains(r.err, part)) << r.err;
+    EXPECT_TRUE(contains(r.err, c.file)) << r.err;
+  }
+}
+
+TEST(ScenarioCli, PlanPrintsObjectiveAndScenariosAndEvaluateReproducesThem) {
+  const TempDir dir;
+  const std::string mission = source_path("tests/data/scenarios/small-k3.xml");
+  const CliRun r = run_cli({"plan", mission, "--json", "-o", dir.file("robust.xml")});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["objective"]["kind"], "worst");
+  ASSERT_EQ(j["scenarios"].size(), 3u);
+  EXPECT_EQ(j["scenarios"][1]["name"], "omega-0.3");
+  double worst = 0.0;
+  for (const auto& s : j["scenarios"]) worst = std::max(worst, s["arrival_time"].get<double>());
+  EXPECT_EQ(j["objective"]["value"].get<double>(), worst);
+  EXPECT_TRUE(j["legs"][0].contains("profile"));
+
+  // The result XML carries them too, and evaluate flies its committed profiles.
+  const PlanResult read = read_result_xml(dir.file("robust.xml"));
+  ASSERT_TRUE(read.scenarios.has_value());
+  EXPECT_EQ(read.scenarios->value, worst);
+  const CliRun e = run_cli({"evaluate", mission, dir.file("robust.xml"), "--json"});
+  ASSERT_EQ(e.code, 0) << describe(e);
+  const nlohmann::json ej = nlohmann::json::parse(e.out);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(ej["scenarios"][k]["arrival_time"], j["scenarios"][k]["arrival_time"]);
+  const CliRun text = run_cli({"evaluate", mission, dir.file("robust.xml")});
+  EXPECT_TRUE(contains(text.out, "scenario theta-0")) << text.out;
+
+  // A scenario's own optimum, then flown in all three: no better in the worst case.
+  const CliRun own = run_cli({"plan", mission, "--scenario", "paper", "-o", dir.file("paper.xml")});
+  ASSERT_EQ(own.code, 0) << describe(own);
+  const CliRun flown = run_cli({"evaluate", mission, dir.file("paper.xml"), "--json"});
+  ASSERT_TRUE(flown.code == 0 || flown.code == 3) << describe(flown);
+  const nlohmann::json fj = nlohmann::json::parse(flown.out);
+  if (flown.code == 0) {
+    EXPECT_LE(worst, fj["objective"]["value"].get<double>());
+  }
+}
+
+TEST(ScenarioCli, DepartureWindowAndNoRouteAndRefusals) {
+  const std::string mission = source_path("tests/data/scenarios/small-k3.xml");
+  const CliRun w = run_cli({"plan", mission, "--json", "--depart-window", "0:1:0.5"});
+  ASSERT_EQ(w.code, 0) << describe(w);
+  const nlohmann::json j = nlohmann::json::parse(w.out);
+  ASSERT_EQ(j["departure_sweep"].size(), 3u);
+  double best = inf;
+  for (const auto& c : j["departure_sweep"]) {
+    if (c["status"] == "ok") best = std::min(best, c["travel_time"].get<double>());
+  }
+  EXPECT_EQ(j["objective"]["value"].get<double>() - j["depart_time"].get<double>(), best);
+
+  const CliRun none = run_cli({"plan", source_path("tests/data/scenarios/no-route-scenario.xml"), "--json"});
+  EXPECT_EQ(none.code, 3) << describe(none);
+  EXPECT_EQ(nlohmann::json::parse(none.out)["no_route_scenario"], "westward-gale");
+  const CliRun text = run_cli({"plan", source_path("tests/data/scenarios/no-route-scenario.xml")});
+  EXPECT_TRUE(contains(text.out, "no route found in scenario 'westward-gale'")) << text.out;
+
+  EXPECT_EQ(run_cli({"plan", mission, "--scenario", "nope"}).code, 2);
+  EXPECT_EQ(run_cli({"plan", mission, "--from", "1,0"}).code, 2);
+}
+
+// ---------------------------------------------------------------------------
+// One record of a forecast as a steady field (<current model="netcdf" record>).
+// ---------------------------------------------------------------------------
+
+TEST(SteadyRecord, OneRecordIsSteadyAndRecordsDiffer) {
+  Mission m = read_mission(source_path("examples/robust-nordic-days.xml"));
+  ASSERT_TRUE(m.scenarios.has_value());
+  ASSERT_EQ(m.scenarios->scenarios.size(), 3u);
+  std::vector<Vec2> samples;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Planner p(scenario_mission(m, k));
+    const Vec2 mid = 0.5 * (m.start + m.goal);
+    const Vec2 now = p.field().band_mean(mid.x, mid.y, 0.0, 50.0, 0.0);
+    const Vec2 later = p.field().band_mean(mid.x, mid.y, 0.0, 50.0, 2.0 * 86400.0);
+    EXPECT_EQ(now, later) << "record " << k << " is steady";
+    samples.push_back(now);
+  }
+  EXPECT_FALSE(samples[0] == samples[1]);
+  EXPECT_FALSE(samples[1] == samples[2]);
+  m.scenarios->scenarios[2].current.record = 3;  // the file has records 0..2
+  EXPECT_THROW(ScenarioPlanner{m}, InputError);
+}
+
+}  // namespace
