@@ -59,6 +59,7 @@ struct PlanOptions {
   int max_waypoints = 8;
   bool quiet = false;
   std::string scenario;  // <scenarios> missions: plan this scenario alone
+  int max_labels = 0;    // <scenarios> missions: labels kept per node (0: exact)
 };
 
 // Rejects --export requests the mission cannot satisfy, before anything runs
@@ -222,6 +223,10 @@ void print_scenarios(const PlanResult& result) {
   const ScenarioSummary& sc = *result.scenarios;
   std::cout << "objective " << sc.objective << ": " << sc.value << " (legs show scenario '" << sc.legs_scenario
             << "')\n";
+  if (sc.label_cap > 0) {
+    std::cout << "approximate (at most " << sc.label_cap << " labels per node): the optimum is at least "
+              << sc.lower_bound << ", gap at most " << sc.value - sc.lower_bound << "\n";
+  }
   for (const ScenarioTimes& t : sc.scenarios) {
     std::cout << "  scenario " << t.name << " (weight " << t.weight << "): ";
     if (std::isfinite(t.arrival_time)) {
@@ -346,6 +351,7 @@ int run_plan_scenarios(Mission mission, const PlanOptions& o, const ExecutorConf
   const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(planner.traversers(), config);
   ScenarioRequest request;
   request.executor = executor.get();
+  request.max_labels_per_node = static_cast<std::size_t>(o.max_labels);
   request.depart_time = base_request(planner.mission(), o).depart_time;
   std::vector<DepartureCandidate> candidates;
   PlanResult result;
@@ -603,6 +609,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--at", plan.at, "Replan departing at this time: ISO 8601 UTC (geodetic) or mission time units");
   plan_cmd->add_option("--current", plan.current, "Replan with these newer forecast files (netcdf missions)");
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress display on stderr");
+  plan_cmd->add_option("--max-labels", plan.max_labels,
+                       "Missions with <scenarios>: keep at most N labels per node, an approximation that reports "
+                       "its gap (0: exact)")
+      ->check(CLI::Range(0, 1000000));
   plan_cmd->add_option("--scenario", plan.scenario,
                        "Missions with <scenarios>: plan this scenario alone (its own optimum)");
   plan_cmd->add_option("--export", plan.exports,

@@ -28,25 +28,28 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run(cmd: list[str], ok=(0,)) -> tuple[int, str]:
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+def run(cmd: list[str], ok=(0,), timeout=None) -> tuple[int, str]:
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return -1, ""
     if p.returncode not in ok:
         sys.stderr.write(p.stderr)
         raise SystemExit(f"robust_scenarios: {' '.join(cmd)} exited {p.returncode}")
     return p.returncode, p.stdout
 
 
-def ten_jets(path: str) -> None:
+def ten_jets(path: str, base_mission: str) -> None:
     """The paper mission with ten jets: meander frequency and phase varied."""
     variants = [(0.4, math.pi / 2), (0.3, math.pi / 2), (0.35, math.pi / 2), (0.45, math.pi / 2), (0.5, math.pi / 2),
                 (0.4, 0.0), (0.4, math.pi / 4), (0.4, 3 * math.pi / 4), (0.4, math.pi), (0.35, math.pi / 3)]
-    base = open(os.path.join(ROOT, "examples", "paper-meandering-jet.xml")).read()
+    base = open(base_mission).read()
     currents = "\n".join(f'    <current name="omega-{o:g}-theta-{t:.4f}" model="meandering_jet" omega="{o!r}" theta="{t!r}"/>'
                          for o, t in variants)
     start = base.index("<current")
     end = base.index("\n", start)
     text = base[:start] + '<scenarios objective="worst">\n' + currents + "\n  </scenarios>" + base[end:]
-    text = text.replace('name="paper-meandering-jet"', 'name="paper-ten-jets"')
+    text = text.replace('name="paper-meandering-jet', 'name="ten-jets')
     open(path, "w").write(text)
 
 
@@ -54,6 +57,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--auvplan", required=True)
     ap.add_argument("--out-dir", required=True)
+    ap.add_argument("--timeout", type=float, default=1800.0, help="seconds allowed per K = 10 run")
+    ap.add_argument("--skip-k3", action="store_true", help="skip benchmark 1")
     a = ap.parse_args()
     os.makedirs(a.out_dir, exist_ok=True)
     out = lambda name: os.path.join(a.out_dir, name)  # noqa: E731
@@ -62,65 +67,86 @@ def main() -> int:
 
     # 1. K = 3 on the paper mission.
     k3 = os.path.join(ROOT, "examples", "robust-meandering-jet.xml")
-    _, t = run([a.auvplan, "plan", k3, "-q", "--json", "-o", out("k3-robust.xml")])
-    robust = json.loads(t)
-    _, t = run([a.auvplan, "evaluate", k3, out("k3-robust.xml"), "--json"])
-    again = json.loads(t)
-    resim = max(abs(x["arrival_time"] - y["arrival_time"]) for x, y in zip(robust["scenarios"], again["scenarios"]))
-    singles = []
-    for i, s in enumerate(robust["scenarios"]):
-        own_xml = out(f"k3-own-{i + 1}.xml")
-        run([a.auvplan, "plan", k3, "-q", "--scenario", s["name"], "-o", own_xml])
-        c, t = run([a.auvplan, "evaluate", k3, own_xml, "--json"], ok=(0, 3))
-        j = json.loads(t)
-        singles.append({"scenario": s["name"], "worst_arrival": j["objective"]["value"],
-                        "arrivals": [x["arrival_time"] for x in j["scenarios"]]})
-    finite = [s["worst_arrival"] for s in singles if s["worst_arrival"] is not None]
-    best_single = min(finite) if finite else None
-    report["k3"] = {"robust_worst_arrival": robust["objective"]["value"],
-                    "robust_arrivals": [x["arrival_time"] for x in robust["scenarios"]],
-                    "best_single_route_worst_arrival": best_single, "singles": singles,
-                    "resimulation_max_difference": resim,
-                    "labels_created": robust["stats"]["labels_created"],
-                    "nodes_labelled": robust["stats"]["nodes_labelled"],
-                    "max_labels_per_node": robust["stats"]["max_labels_per_node"],
-                    "search_seconds": robust["stats"]["search_seconds"]}
-    ok1 = best_single is None or robust["objective"]["value"] <= best_single
-    print(f"[1] K=3 robust worst arrival {robust['objective']['value']:.6f}; best single-scenario route flown in all "
-          f"three: {best_single}; {'met' if ok1 else 'MISSED'}. Re-simulation max |diff| {resim:.3g} "
-          f"({'met' if resim <= 1e-6 else 'MISSED'}); labels {robust['stats']['labels_created']} on "
-          f"{robust['stats']['nodes_labelled']} nodes (max {robust['stats']['max_labels_per_node']} at one node)")
+    if a.skip_k3:
+        k3 = None
+    if k3 is not None:
 
-    # 2. K = 10 serial against the single-scenario mission.
-    k10 = out("paper-ten-jets.xml")
-    ten_jets(k10)
-    _, t = run([a.auvplan, "plan", os.path.join(ROOT, "examples", "paper-meandering-jet.xml"), "-q", "--json"])
-    single = json.loads(t)
-    c, t = run([a.auvplan, "plan", k10, "-q", "--json", "-o", out("k10-robust.xml")], ok=(0, 3))
-    ten = json.loads(t)
-    ratio = ten["stats"]["total_seconds"] / single["stats"]["total_seconds"]
-    report["k10"] = {"status": ten["status"], "single_total_seconds": single["stats"]["total_seconds"],
-                     "robust_total_seconds": ten["stats"]["total_seconds"],
-                     "robust_search_seconds": ten["stats"]["search_seconds"], "ratio": ratio,
-                     "objective": ten["objective"], "labels_created": ten["stats"]["labels_created"],
-                     "nodes_labelled": ten["stats"]["nodes_labelled"],
-                     "max_labels_per_node": ten["stats"]["max_labels_per_node"],
-                     "profile_evaluations": ten["stats"]["profile_evaluations"],
-                     "single_profile_evaluations": single["stats"]["profile_evaluations"]}
-    print(f"[2] K=10 serial {ten['stats']['total_seconds']:.2f} s against single {single['stats']['total_seconds']:.2f} s: "
-          f"{ratio:.2f}x ({'met' if ratio < 10 else 'MISSED'}, target < 10x); status {ten['status']}, "
-          f"labels {ten['stats']['labels_created']} on {ten['stats']['nodes_labelled']} nodes")
+        _, t = run([a.auvplan, "plan", k3, "-q", "--json", "-o", out("k3-robust.xml")])
+        robust = json.loads(t)
+        _, t = run([a.auvplan, "evaluate", k3, out("k3-robust.xml"), "--json"])
+        again = json.loads(t)
+        resim = max(abs(x["arrival_time"] - y["arrival_time"]) for x, y in zip(robust["scenarios"], again["scenarios"]))
+        singles = []
+        for i, s in enumerate(robust["scenarios"]):
+            own_xml = out(f"k3-own-{i + 1}.xml")
+            run([a.auvplan, "plan", k3, "-q", "--scenario", s["name"], "-o", own_xml])
+            c, t = run([a.auvplan, "evaluate", k3, own_xml, "--json"], ok=(0, 3))
+            j = json.loads(t)
+            singles.append({"scenario": s["name"], "worst_arrival": j["objective"]["value"],
+                            "arrivals": [x["arrival_time"] for x in j["scenarios"]]})
+        finite = [s["worst_arrival"] for s in singles if s["worst_arrival"] is not None]
+        best_single = min(finite) if finite else None
+        report["k3"] = {"robust_worst_arrival": robust["objective"]["value"],
+                        "robust_arrivals": [x["arrival_time"] for x in robust["scenarios"]],
+                        "best_single_route_worst_arrival": best_single, "singles": singles,
+                        "resimulation_max_difference": resim,
+                        "labels_created": robust["stats"]["labels_created"],
+                        "nodes_labelled": robust["stats"]["nodes_labelled"],
+                        "max_labels_per_node": robust["stats"]["max_labels_per_node"],
+                        "search_seconds": robust["stats"]["search_seconds"]}
+        ok1 = best_single is None or robust["objective"]["value"] <= best_single
+        print(f"[1] K=3 robust worst arrival {robust['objective']['value']:.6f}; best single-scenario route flown in all "
+              f"three: {best_single}; {'met' if ok1 else 'MISSED'}. Re-simulation max |diff| {resim:.3g} "
+              f"({'met' if resim <= 1e-6 else 'MISSED'}); labels {robust['stats']['labels_created']} on "
+              f"{robust['stats']['nodes_labelled']} nodes (max {robust['stats']['max_labels_per_node']} at one node)")
 
-    # 3. Two worker threads against serial, same mission.
-    _, t = run([a.auvplan, "plan", k10, "-q", "--json", "--executor", "threads", "--workers", "2"], ok=(0, 3))
-    threads = json.loads(t)
-    speedup = ten["stats"]["search_seconds"] / threads["stats"]["search_seconds"]
-    same = threads["objective"] == ten["objective"] and threads["legs"] == ten["legs"]
-    report["k10_threads2"] = {"search_seconds": threads["stats"]["search_seconds"], "speedup": speedup,
-                              "same_route": same, "load_average_after": os.getloadavg()}
-    print(f"[3] K=10 threads x2 {threads['stats']['search_seconds']:.2f} s against serial "
-          f"{ten['stats']['search_seconds']:.2f} s: speed-up {speedup:.2f} ({'met' if speedup >= 1.7 else 'MISSED'}, "
-          f"target >= 1.7); same route: {same}; load average now {os.getloadavg()}")
+    # 2. and 3. K = 10 serial against the single-scenario mission, then on 2
+    # threads: on the paper's grid (spacing 0.4), and on the coarse one (0.8).
+    missions = [("paper", os.path.join(ROOT, "examples", "paper-meandering-jet.xml")),
+                ("coarse", os.path.join(ROOT, "tests", "data", "paper-coarse.xml"))]
+    for label, base in missions:
+        k10 = out(f"ten-jets-{label}.xml")
+        ten_jets(k10, base)
+        _, t = run([a.auvplan, "plan", base, "-q", "--json"])
+        single = json.loads(t)
+        c, t = run([a.auvplan, "plan", k10, "-q", "--json", "-o", out(f"k10-{label}.xml")], ok=(0, 3),
+                   timeout=a.timeout)
+        entry: dict = {"single_total_seconds": single["stats"]["total_seconds"],
+                       "single_profile_evaluations": single["stats"]["profile_evaluations"],
+                       "single_integration_steps": single["stats"]["integration_steps"]}
+        report[f"k10_{label}"] = entry
+        if c == -1:
+            entry["status"] = f"did not finish in {a.timeout} s"
+            print(f"[2] K=10 ({label} grid) serial: did not finish in {a.timeout} s against single "
+                  f"{single['stats']['total_seconds']:.2f} s: MISSED (target < 10x)")
+            continue
+        ten = json.loads(t)
+        ratio = ten["stats"]["total_seconds"] / single["stats"]["total_seconds"]
+        entry.update({"status": ten["status"], "robust_total_seconds": ten["stats"]["total_seconds"],
+                      "robust_search_seconds": ten["stats"]["search_seconds"], "ratio": ratio,
+                      "objective": ten["objective"], "labels_created": ten["stats"]["labels_created"],
+                      "labels_expanded": ten["stats"]["labels_expanded"],
+                      "nodes_labelled": ten["stats"]["nodes_labelled"],
+                      "max_labels_per_node": ten["stats"]["max_labels_per_node"],
+                      "profile_evaluations": ten["stats"]["profile_evaluations"],
+                      "integration_steps": ten["stats"]["integration_steps"]})
+        print(f"[2] K=10 ({label} grid) serial {ten['stats']['total_seconds']:.2f} s against single "
+              f"{single['stats']['total_seconds']:.2f} s: {ratio:.1f}x ({'met' if ratio < 10 else 'MISSED'}, target "
+              f"< 10x); status {ten['status']}, labels {ten['stats']['labels_created']} on "
+              f"{ten['stats']['nodes_labelled']} nodes, {ten['stats']['labels_expanded']} expanded")
+        c, t = run([a.auvplan, "plan", k10, "-q", "--json", "--executor", "threads", "--workers", "2"], ok=(0, 3),
+                   timeout=a.timeout)
+        if c == -1:
+            continue
+        threads = json.loads(t)
+        speedup = ten["stats"]["search_seconds"] / threads["stats"]["search_seconds"]
+        same = threads["objective"] == ten["objective"] and threads["legs"] == ten["legs"]
+        entry["threads2"] = {"search_seconds": threads["stats"]["search_seconds"], "speedup": speedup,
+                             "same_route": same, "load_average_after": os.getloadavg()}
+        print(f"[3] K=10 ({label} grid) threads x2 {threads['stats']['search_seconds']:.2f} s against serial "
+              f"{ten['stats']['search_seconds']:.2f} s: speed-up {speedup:.2f} "
+              f"({'met' if speedup >= 1.7 else 'MISSED'}, target >= 1.7); same route: {same}; "
+              f"load average now {os.getloadavg()}")
 
     # 4. The Nordic days.
     nordic_dir = out("nordic")

@@ -13,6 +13,9 @@
 #                         Bodø, MET Norway's Nordic-4km ROMS forecast (s-levels)
 #   arctic-zlevels        a glider across the Lofoten Basin, MET Norway's
 #                         Arctic-20km forecast on z-levels (polar stereographic)
+#   robust-meandering-jet the paper's mission planned once for three jets
+#                         (<scenarios>): the robust route beside each scenario's
+#                         own optimum, and the regret table (tools/robust_regret.py)
 #
 # plans the route (auvplan plan), flies the straight line start-goal under the
 # same current for comparison (auvplan evaluate --straight; it may be
@@ -35,7 +38,11 @@
 #   AUVPLAN_BUILD_DIR   build folder (default build/release, the release preset's)
 #   AUVPLAN_SKIP_SETUP  set to 1 to skip scripts/setup.sh (packages already there)
 #   AUVPLAN_OUT_DIR     output folder (default out); each example goes to a folder in it
-#   AUVPLAN_EXAMPLES    the examples to run (default: "paper-meandering-jet lofoten-roms arctic-zlevels")
+#   AUVPLAN_EXAMPLES    the examples to run (default: "paper-meandering-jet lofoten-roms arctic-zlevels
+#                       robust-meandering-jet")
+#
+# A mission with <scenarios> writes out/NAME/robust.xml, own-N.xml (each
+# scenario's own optimum), regret.csv, regret.md and robust_routes.png instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
@@ -43,7 +50,7 @@ started=$SECONDS
 
 build_dir="${AUVPLAN_BUILD_DIR:-build/release}"
 out_root="${AUVPLAN_OUT_DIR:-out}"
-read -r -a examples <<< "${AUVPLAN_EXAMPLES:-paper-meandering-jet lofoten-roms arctic-zlevels}"
+read -r -a examples <<< "${AUVPLAN_EXAMPLES:-paper-meandering-jet lofoten-roms arctic-zlevels robust-meandering-jet}"
 python=/usr/bin/python3   # Debian's, which has matplotlib (python3-matplotlib)
 
 if [ "${AUVPLAN_SKIP_SETUP:-0}" != "1" ]; then
@@ -102,6 +109,13 @@ run_example() {  # NAME
   local t0=$SECONDS
   echo
   echo "== $name: planning $mission"
+  if grep -q '<scenarios' "$mission"; then
+    run_scenarios_example "$name" "$mission" "$out_dir" || return 1
+    summary+=("$name ($((SECONDS - t0)) s):")
+    summary+=("  regret table:  $(absolute "$out_dir/regret.md")")
+    summary+=("  $(absolute "$out_dir/robust_routes.png")")
+    return 0
+  fi
   mkdir -p "$out_dir" "$fields_dir" || return 1
   rm -f "$out_dir"/*.png "$out_dir"/summary.json "$out_dir"/straight.json "$fields_dir"/*.json "$fields_dir"/*.txt
   rm -rf "$out_dir/exports"
@@ -178,6 +192,14 @@ run_example() {  # NAME
   if [ "$geodetic" = 1 ]; then
     summary+=("  exports:       $(absolute "$out_dir/exports")/ ($(find "$out_dir/exports" -type f | wc -l) files)")
   fi
+}
+
+# A mission with <scenarios>: the robust route, each scenario's own optimum,
+# each flown in every scenario (the regret table) and the plot.
+run_scenarios_example() {  # NAME MISSION OUT_DIR
+  mkdir -p "$3" || return 1
+  rm -f "$3"/*.png "$3"/*.json "$3"/regret.*
+  MPLBACKEND=Agg "$python" tools/robust_regret.py --auvplan "$auvplan" --mission "$2" --out-dir "$3" || return 1
 }
 
 absolute() { case "$1" in /*) echo "$1" ;; *) echo "$root/$1" ;; esac; }

@@ -241,6 +241,24 @@ TEST(RobustSearch, EqualsBruteForceOverAllSimplePathsForBothObjectives) {
         ASSERT_EQ(with_incumbent.status, SearchStatus::ok);
         EXPECT_EQ(with_incumbent.objective, expected);
         EXPECT_LE(with_incumbent.stats.labels_created, o.stats.labels_created);
+        // A label cap is an approximation whose reported bounds hold the optimum.
+        options.incumbent = inf;
+        for (const std::size_t cap : {std::size_t{1}, std::size_t{2}}) {
+          options.max_labels_per_node = cap;
+          const RobustSearchOutcome capped =
+              robust_search(c.graph, 0, static_cast<NodeId>(c.n - 1), depart, c.costs, options);
+          EXPECT_LE(capped.lower_bound, expected) << "cap " << cap;
+          if (capped.status == SearchStatus::ok) {
+            EXPECT_GE(capped.objective, expected) << "cap " << cap;
+            EXPECT_EQ(objective_value(objective, c.weights, refly(c, capped, depart)), capped.objective);
+          }
+          if (capped.stats.labels_discarded == 0) {
+            EXPECT_EQ(capped.status, SearchStatus::ok);
+            EXPECT_EQ(capped.objective, expected);
+          }
+        }
+        options.max_labels_per_node = 0;
+        EXPECT_EQ(o.lower_bound, o.objective);  // exact: no gap
       }
     }
   }
@@ -416,6 +434,22 @@ TEST(ScenarioPlanner, TheIncumbentChangesTheWorkNotTheRoute) {
   expect_same_route(with, without, false);
   EXPECT_EQ(without.scenarios->value, with.scenarios->value);
   EXPECT_GE(without.scenarios->labels_created, with.scenarios->labels_created);
+}
+
+TEST(ScenarioPlanner, ALabelCapReportsBoundsThatHoldTheOptimum) {
+  const ScenarioPlanner planner(read_mission(source_path("tests/data/scenarios/small-k3.xml")));
+  const PlanResult exact = planner.plan();
+  ScenarioRequest request;
+  request.max_labels_per_node = 2;
+  const PlanResult capped = planner.plan(request);
+  ASSERT_EQ(exact.status, SearchStatus::ok);
+  EXPECT_EQ(exact.scenarios->lower_bound, exact.scenarios->value);
+  EXPECT_EQ(capped.scenarios->label_cap, 2u);
+  EXPECT_LE(capped.scenarios->lower_bound, exact.scenarios->value);
+  if (capped.status == SearchStatus::ok) {
+    EXPECT_GE(capped.scenarios->value, exact.scenarios->value);
+  }
+  EXPECT_GT(capped.scenarios->labels_discarded, 0u);
 }
 
 TEST(ScenarioPlanner, ExpectedObjectiveIsNoWorseThanTheWorstCaseRouteOnAverage) {

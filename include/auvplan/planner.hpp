@@ -69,6 +69,11 @@ struct ScenarioSummary {
   std::string legs_scenario;           // whose times the legs show: the one that arrives last
   std::string no_route_scenario;       // no route: a scenario without a route of its own (empty: each
                                        // has one, but none serves them all)
+  /// No route over the scenarios has an objective below this (time units):
+  /// `value` when the search is exact; lower with a label cap (the gap it may leave).
+  double lower_bound = infeasible_time;
+  std::uint64_t label_cap = 0;         // labels kept per node; 0: exact search
+  std::uint64_t labels_discarded = 0;  // labels the cap dropped
   std::uint64_t labels_created = 0;    // search statistics (zero for evaluations)
   std::uint64_t labels_expanded = 0;
   std::uint64_t nodes_labelled = 0;

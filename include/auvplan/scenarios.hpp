@@ -56,6 +56,11 @@ struct RobustSearchOptions {
   /// Objective of a route known to exist (time units): candidates whose bound
   /// exceeds it are pruned from the start. infeasible_time: none known.
   double incumbent = infeasible_time;
+  /// 0: exact. Otherwise an approximation: a node keeps at most this many
+  /// labels (the goal any number); a label over the cap, the one of largest
+  /// key among the new one and the node's unexpanded ones, is discarded, and
+  /// the outcome's lower_bound says how much better the optimum may be.
+  std::size_t max_labels_per_node = 0;
 };
 
 struct RobustSearchStats {
@@ -69,6 +74,7 @@ struct RobustSearchStats {
   std::uint64_t evaluations = 0;       // (edge, profile, scenario) triples asked for
   std::uint64_t nodes_labelled = 0;    // nodes that got at least one label
   std::uint64_t max_labels_per_node = 0;  // most labels a node held at once (expanded ones included)
+  std::uint64_t labels_discarded = 0;     // labels dropped by the cap (approximation only)
   [[nodiscard]] double mean_labels_per_node() const noexcept {
     return nodes_labelled == 0 ? 0.0 : static_cast<double>(labels_created) / static_cast<double>(nodes_labelled);
   }
@@ -80,6 +86,9 @@ struct RobustSearchOutcome {
   std::vector<int> profiles;   // profile of the edge into nodes[i] (profiles[0] = -1)
   std::vector<double> times;   // arrival at nodes[i] in scenario k at [i * K + k] (time units)
   double objective = infeasible_time;  // of the arrivals at the goal (time units)
+  /// No route has an objective below this (time units): the objective when
+  /// exact; with a label cap, the least key of a discarded label if lower.
+  double lower_bound = infeasible_time;
   RobustSearchStats stats;
 };
 
@@ -118,6 +127,9 @@ struct ScenarioRequest {
   /// Start from the first scenario's own optimum flown in every scenario as
   /// the incumbent (prunes earlier; the route does not change).
   bool incumbent = true;
+  /// 0: exact; otherwise the label cap of RobustSearchOptions (an approximation
+  /// whose gap the result reports).
+  std::size_t max_labels_per_node = 0;
 };
 
 /// Plans a mission with <scenarios>. Builds one Planner per scenario (each

@@ -100,6 +100,11 @@ std::string result_xml(const PlanResult& r) {
     pugi::xml_node node = root.append_child("scenarios");
     set(node, "objective", sc.objective);
     if (std::isfinite(sc.value)) set(node, "value", sc.value);
+    if (sc.label_cap > 0) {
+      if (std::isfinite(sc.lower_bound)) set(node, "lower_bound", sc.lower_bound);
+      set(node, "label_cap", sc.label_cap);
+      set(node, "labels_discarded", sc.labels_discarded);
+    }
     if (!sc.legs_scenario.empty()) set(node, "legs_scenario", sc.legs_scenario);
     if (!sc.no_route_scenario.empty()) set(node, "no_route_scenario", sc.no_route_scenario);
     for (const ScenarioTimes& t : sc.scenarios) {
@@ -298,6 +303,12 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
   if (r.scenarios) {
     const ScenarioSummary& sc = *r.scenarios;
     j["objective"] = {{"kind", sc.objective}, {"value", finite_or_null(sc.value)}};
+    if (sc.label_cap > 0) {
+      // An approximation: the optimum lies in [lower_bound, value].
+      j["objective"]["lower_bound"] = finite_or_null(sc.lower_bound);
+      j["objective"]["label_cap"] = sc.label_cap;
+      j["objective"]["labels_discarded"] = sc.labels_discarded;
+    }
     nlohmann::json list = nlohmann::json::array();
     for (const ScenarioTimes& t : sc.scenarios) {
       list.push_back({{"name", t.name},

@@ -18,7 +18,9 @@ struct Label {
   NodeId node = no_node;
   std::uint32_t predecessor = no_label;
   int profile = -1;
-  bool dead = false;  // superseded by a label that dominates it, before it was expanded
+  double key = 0.0;
+  bool dead = false;      // superseded by a label that dominates it, or discarded by the cap
+  bool expanded = false;
 };
 
 struct QueueEntry {
@@ -106,6 +108,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
   std::vector<Label> labels;
   std::vector<double> arrivals;  // K per label
   std::vector<std::vector<std::uint32_t>> at_node(n);  // labels of each node not superseded (expanded or not)
+  std::vector<char> labelled(n, 0);
   std::vector<QueueEntry> heap;
   RobustSearchOutcome outcome;
   RobustSearchStats& stats = outcome.stats;
@@ -113,17 +116,39 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
   // slack keeps a route exactly as good as the incumbent (it may be the incumbent).
   double best = options.incumbent < infeasible_time ? options.incumbent * (1.0 + 1e-12) + 1e-12 : infeasible_time;
 
+  double discarded_key = infeasible_time;  // least key of a label the cap discarded
+  const std::size_t cap = options.max_labels_per_node;
   const auto add_label = [&](NodeId v, std::uint32_t pred, int profile, const double* a) {
+    const double key = key_of(a, v);
+    std::vector<std::uint32_t>& mine = at_node[v];
+    if (cap > 0 && v != goal && mine.size() >= cap) {
+      // Full: the new label or the unexpanded one of largest key goes.
+      std::size_t worst_at = mine.size();
+      double worst_key = key;
+      for (std::size_t i = 0; i < mine.size(); ++i) {
+        const Label& l = labels[mine[i]];
+        if (!l.expanded && l.key > worst_key) {
+          worst_key = l.key;
+          worst_at = i;
+        }
+      }
+      ++stats.labels_discarded;
+      discarded_key = std::min(discarded_key, worst_key);
+      if (worst_at == mine.size()) return;
+      labels[mine[worst_at]].dead = true;
+      mine.erase(mine.begin() + static_cast<std::ptrdiff_t>(worst_at));
+    }
     const auto id = static_cast<std::uint32_t>(labels.size());
-    labels.push_back({v, pred, profile, false});
+    labels.push_back({v, pred, profile, key, false, false});
     arrivals.insert(arrivals.end(), a, a + K);
-    if (at_node[v].empty()) ++stats.nodes_labelled;
-    at_node[v].push_back(id);
-    stats.max_labels_per_node = std::max<std::uint64_t>(stats.max_labels_per_node, at_node[v].size());
+    if (!labelled[v]) ++stats.nodes_labelled;
+    labelled[v] = 1;
+    mine.push_back(id);
+    stats.max_labels_per_node = std::max<std::uint64_t>(stats.max_labels_per_node, mine.size());
     ++stats.labels_created;
-    heap.push_back({key_of(a, v), v, id});
+    heap.push_back({key, v, id});
     std::push_heap(heap.begin(), heap.end(), std::greater<>{});
-    if (v == goal) best = std::min(best, key_of(a, v));
+    if (v == goal) best = std::min(best, key);
   };
 
   add_label(start, no_label, -1, depart.data());
@@ -150,6 +175,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     }
     if (top.key > best) continue;  // cannot beat a route already found
     const NodeId u = top.node;
+    labels[top.label].expanded = true;
     ++stats.labels_expanded;
     own.assign(arrivals.begin() + static_cast<std::ptrdiff_t>(top.label * K),
                arrivals.begin() + static_cast<std::ptrdiff_t>((top.label + 1) * K));
@@ -247,9 +273,11 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     }
   }
 
+  outcome.lower_bound = discarded_key;
   if (found == no_label) return outcome;
   outcome.status = SearchStatus::ok;
   outcome.objective = objective_value(options.objective, w, {&arrivals[static_cast<std::size_t>(found) * K], K});
+  outcome.lower_bound = std::min(outcome.objective, discarded_key);
   std::vector<std::uint32_t> chain;
   for (std::uint32_t l = found; l != no_label; l = labels[l].predecessor) chain.push_back(l);
   std::reverse(chain.begin(), chain.end());

@@ -135,6 +135,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   options.objective = mission_.scenarios->objective;
   options.weights = weights_;
   options.profiles = profiles().size();
+  options.max_labels_per_node = request.max_labels_per_node;
   if (mission_.search.algorithm == SearchAlgorithm::astar) {
     // As the plain search: distance / (V + speed bound), per scenario.
     const Vec2 goal = grid.position(grid.goal());
@@ -205,6 +206,9 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     result.scenarios = std::move(summary);
   }
   ScenarioSummary& summary = *result.scenarios;
+  summary.lower_bound = found.lower_bound;
+  summary.label_cap = request.max_labels_per_node;
+  summary.labels_discarded = found.stats.labels_discarded;
   summary.labels_created = found.stats.labels_created;
   summary.labels_expanded = found.stats.labels_expanded;
   summary.nodes_labelled = found.stats.nodes_labelled;
@@ -309,6 +313,7 @@ PlanResult ScenarioPlanner::evaluate(std::span<const Vec2> waypoints, std::span<
   }
   PlanResult result = finish(positions, legs, times, depart);
   if (result.status != SearchStatus::ok) result.scenarios->no_route_scenario = result.scenarios->legs_scenario;
+  result.scenarios->lower_bound = result.scenarios->value;
   result.stats.algorithm = "evaluate";
   result.stats.edges_evaluated = evaluations;
   result.stats.profile_evaluations = counters.profile_evaluations;
