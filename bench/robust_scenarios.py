@@ -59,6 +59,10 @@ def main() -> int:
     ap.add_argument("--out-dir", required=True)
     ap.add_argument("--timeout", type=float, default=1800.0, help="seconds allowed per K = 10 run")
     ap.add_argument("--skip-k3", action="store_true", help="skip benchmark 1")
+    ap.add_argument("--max-labels", type=int, default=8, help="label cap of the approximate K = 10 run on the paper grid")
+    ap.add_argument("--nordic-max-labels", type=int, default=0,
+                    help="label cap of the Nordic robust route (0: exact)")
+    ap.add_argument("--k10-paper-exact", action="store_true", help="also run K = 10 exactly on the paper grid")
     a = ap.parse_args()
     os.makedirs(a.out_dir, exist_ok=True)
     out = lambda name: os.path.join(a.out_dir, name)  # noqa: E731
@@ -102,15 +106,20 @@ def main() -> int:
 
     # 2. and 3. K = 10 serial against the single-scenario mission, then on 2
     # threads: on the paper's grid (spacing 0.4), and on the coarse one (0.8).
-    missions = [("paper", os.path.join(ROOT, "examples", "paper-meandering-jet.xml")),
-                ("coarse", os.path.join(ROOT, "tests", "data", "paper-coarse.xml"))]
-    for label, base in missions:
+    # The exact search on the paper's grid is far beyond the target (see
+    # benchmark 1 for K = 3); it runs there only with --k10-paper-exact.
+    missions = [("coarse", os.path.join(ROOT, "tests", "data", "paper-coarse.xml"), 0),
+                ("paper", os.path.join(ROOT, "examples", "paper-meandering-jet.xml"), a.max_labels)]
+    if a.k10_paper_exact:
+        missions.append(("paper", os.path.join(ROOT, "examples", "paper-meandering-jet.xml"), 0))
+    for label, base, cap in missions:
         k10 = out(f"ten-jets-{label}.xml")
         ten_jets(k10, base)
         _, t = run([a.auvplan, "plan", base, "-q", "--json"])
         single = json.loads(t)
-        c, t = run([a.auvplan, "plan", k10, "-q", "--json", "-o", out(f"k10-{label}.xml")], ok=(0, 3),
-                   timeout=a.timeout)
+        label = f"{label}-exact" if cap == 0 else f"{label}-cap{cap}"
+        c, t = run([a.auvplan, "plan", k10, "-q", "--json", "-o", out(f"k10-{label}.xml"), "--max-labels", str(cap)],
+                   ok=(0, 3), timeout=a.timeout)
         entry: dict = {"single_total_seconds": single["stats"]["total_seconds"],
                        "single_profile_evaluations": single["stats"]["profile_evaluations"],
                        "single_integration_steps": single["stats"]["integration_steps"]}
@@ -130,12 +139,15 @@ def main() -> int:
                       "max_labels_per_node": ten["stats"]["max_labels_per_node"],
                       "profile_evaluations": ten["stats"]["profile_evaluations"],
                       "integration_steps": ten["stats"]["integration_steps"]})
+        if cap:
+            entry["lower_bound"] = ten["objective"].get("lower_bound")
+            print(f"    approximate: objective {ten['objective']['value']}, optimum >= {ten['objective']['lower_bound']}")
         print(f"[2] K=10 ({label} grid) serial {ten['stats']['total_seconds']:.2f} s against single "
               f"{single['stats']['total_seconds']:.2f} s: {ratio:.1f}x ({'met' if ratio < 10 else 'MISSED'}, target "
               f"< 10x); status {ten['status']}, labels {ten['stats']['labels_created']} on "
               f"{ten['stats']['nodes_labelled']} nodes, {ten['stats']['labels_expanded']} expanded")
-        c, t = run([a.auvplan, "plan", k10, "-q", "--json", "--executor", "threads", "--workers", "2"], ok=(0, 3),
-                   timeout=a.timeout)
+        c, t = run([a.auvplan, "plan", k10, "-q", "--json", "--executor", "threads", "--workers", "2",
+                    "--max-labels", str(cap)], ok=(0, 3), timeout=a.timeout)
         if c == -1:
             continue
         threads = json.loads(t)
@@ -152,7 +164,7 @@ def main() -> int:
     nordic_dir = out("nordic")
     _, t = run([sys.executable, os.path.join(ROOT, "tools", "robust_regret.py"), "--auvplan", a.auvplan,
                 "--mission", os.path.join(ROOT, "examples", "robust-nordic-days.xml"), "--out-dir", nordic_dir,
-                "--no-plot"])
+                "--no-plot", "--max-labels", str(a.nordic_max_labels)])
     report["nordic_regret_table"] = open(os.path.join(nordic_dir, "regret.md")).read()
     print("[4] Nordic daily records as three steady scenarios (travel times in h):")
     print(report["nordic_regret_table"], end="")

@@ -6,7 +6,7 @@
   <region lon_min="12.7" lon_max="13.9" lat_min="66.8" lat_max="67.35"/>
   <start lon="13.45" lat="66.95" time="2016-02-02T12:00:00Z"/>
   <goal lon="13.0" lat="67.2"/>
-  <grid sectors="3" spacing="2000"/>                  <!-- m -->
+  <grid sectors="3" spacing="4000"/>                  <!-- m: the forecast's own 4 km -->
   <vehicle speed="0.35" bottom_margin="10"/>          <!-- m/s through the water; m kept above the sea floor -->
   <dive_profiles z_min="0" z_max="200" z_climb_to_max="40" z_min_range="50"
                  n_climb_to_levels="4" n_dive_to_levels="6"/>

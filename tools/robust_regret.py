@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import os
 import subprocess
 import sys
@@ -58,11 +59,14 @@ def main() -> int:
     ap.add_argument("--mission", required=True, help="a mission with <scenarios>")
     ap.add_argument("--out-dir", required=True)
     ap.add_argument("--no-plot", action="store_true", help="write the tables only")
+    ap.add_argument("--max-labels", type=int, default=0,
+                    help="plan the robust route with at most N labels per node (an approximation; 0: exact)")
     a = ap.parse_args()
     os.makedirs(a.out_dir, exist_ok=True)
     out = lambda name: os.path.join(a.out_dir, name)  # noqa: E731
 
-    code, text = run([a.auvplan, "plan", a.mission, "-q", "-o", out("robust.xml"), "--json"], ok=(0, 3))
+    code, text = run([a.auvplan, "plan", a.mission, "-q", "-o", out("robust.xml"), "--json",
+                      "--max-labels", str(a.max_labels)], ok=(0, 3))
     robust = json.loads(text)
     open(out("robust.json"), "w").write(text)
     if code == 3:
@@ -108,6 +112,10 @@ def main() -> int:
         f.write("| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n")
         for r in table:
             f.write("| " + " | ".join(r) + " |\n")
+    if robust["objective"].get("label_cap"):
+        with open(out("regret.md"), "a") as f:
+            f.write(f"\nThe robust route is approximate (at most {robust['objective']['label_cap']} labels per node): "
+                    f"the optimum worst/expected arrival is at least {robust['objective']['lower_bound']}.\n")
     print(open(out("regret.md")).read(), end="")
 
     if a.no_plot:
@@ -134,8 +142,11 @@ def main() -> int:
     left.set_ylabel("latitude (deg)" if geo else "y")
     left.set_title(f"robust route ({robust['objective']['kind']}) and each scenario's own optimum")
     left.legend(fontsize=8)
-    left.set_aspect("equal" if not geo else 1.0 / max(0.1, __import__("math").cos(
-        __import__("math").radians(sum(p[1] for p in route_points(rows[0][1])) / len(route_points(rows[0][1]))))))
+    if geo:
+        lats = [p[1] for p in route_points(rows[0][1])]
+        left.set_aspect(1.0 / max(0.1, math.cos(math.radians(sum(lats) / len(lats)))))
+    else:
+        left.set_aspect("equal")
     width = 0.8 / len(rows)
     for i, (label, _, times) in enumerate(rows):
         xs = [k + (i - (len(rows) - 1) / 2) * width for k in range(len(scenarios))]
