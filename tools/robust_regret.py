@@ -144,17 +144,18 @@ def main() -> int:
     left.legend(fontsize=8)
     if geo:
         lats = [p[1] for p in route_points(rows[0][1])]
-        left.set_aspect(1.0 / max(0.1, math.cos(math.radians(sum(lats) / len(lats)))))
+        left.set_aspect(1.0 / max(0.1, math.cos(math.radians(sum(lats) / len(lats)))), adjustable="datalim")
     else:
-        left.set_aspect("equal")
+        left.set_aspect("equal", adjustable="datalim")
     width = 0.8 / len(rows)
     for i, (label, _, times) in enumerate(rows):
         xs = [k + (i - (len(rows) - 1) / 2) * width for k in range(len(scenarios))]
         vals = [0 if t is None else t / scale for t in times]
         bars = right.bar(xs, vals, width, label=label, color="black" if i == 0 else colours[(i - 1) % len(colours)])
         for b, t in zip(bars, times):
-            if t is None:
-                right.text(b.get_x() + b.get_width() / 2, 0, "x", ha="center", va="bottom", color="red")
+            if t is None:  # at the foot of the axis, whatever its limits
+                right.text(b.get_x() + b.get_width() / 2, 0.01, "x", ha="center", va="bottom", color="red",
+                           transform=right.get_xaxis_transform())
     right.set_xticks(range(len(scenarios)))
     right.set_xticklabels(scenarios, rotation=20)
     right.set_ylabel(f"travel time ({unit or 'time units'})")
