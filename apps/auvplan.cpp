@@ -1,5 +1,6 @@
 // auvplan: the command-line tool. Thin by design: it parses arguments, calls the
 // library and maps errors to exit codes (docs/cli.md).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -61,6 +62,8 @@ struct PlanOptions {
   bool progress = false;             // progress lines even when stderr is not a terminal
   double spacing = 0.0;              // 0: the mission's grid spacing
   int sectors = 0;                   // 0: the mission's sectors
+  std::string scenario;  // <scenarios> missions: plan this scenario alone
+  int max_labels = 0;    // <scenarios> missions: labels kept per node (0: exact)
 };
 
 // Rejects --export requests the mission cannot satisfy, before anything runs
@@ -247,9 +250,29 @@ void print_straight_line(const Mission& mission, const PlanResult& result) {
   std::cout << "\n";
 }
 
+// Missions with <scenarios>: the objective and the route's times in each scenario.
+void print_scenarios(const PlanResult& result) {
+  if (!result.scenarios) return;
+  const ScenarioSummary& sc = *result.scenarios;
+  std::cout << "objective " << sc.objective << ": " << sc.value << " (legs show scenario '" << sc.legs_scenario
+            << "')\n";
+  if (sc.label_cap > 0) {
+    std::cout << "approximate (at most " << sc.label_cap << " labels per node): the optimum is at least "
+              << sc.lower_bound << ", gap at most " << sc.value - sc.lower_bound << "\n";
+  }
+  for (const ScenarioTimes& t : sc.scenarios) {
+    std::cout << "  scenario " << t.name << " (weight " << t.weight << "): ";
+    if (std::isfinite(t.arrival_time)) {
+      std::cout << "travel time " << t.travel_time << ", arrival " << t.arrival_time << "\n";
+    } else {
+      std::cout << "cannot be flown\n";
+    }
+  }
+}
 int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result, const ExecutorConfig& config,
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
-  result.straight = fly_straight_line(planner, base_request(planner, o).start, result.depart_time);
+  // The straight line of one forecast says nothing of a route over several.
+  if (!result.scenarios) result.straight = fly_straight_line(planner, base_request(planner, o).start, result.depart_time);
   result.stats.executor = to_string(config.kind);
   result.stats.level = to_string(config.level);
   result.stats.workers = config.kind == ExecutorKind::serial ? 1 : config.workers;
@@ -261,8 +284,16 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
   } else {
     if (result.status == SearchStatus::ok) {
       print_route_line(planner.mission(), result, "route found");
+      print_scenarios(result);
     } else {
-      std::cout << "no route found (" << result.reason << "): " << result.reason_message << "\n";
+      std::cout << "no route found";
+      if (result.scenarios) {
+        const std::string& name = result.scenarios->no_route_scenario;
+        std::cout << (name.empty() ? std::string(" that can be flown in every scenario")
+                                   : " in scenario '" + name + "'");
+      }
+      if (!result.reason.empty()) std::cout << " (" << result.reason << "): " << result.reason_message;
+      std::cout << "\n";
     }
     print_straight_line(planner.mission(), result);
   }
@@ -333,8 +364,60 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
 }
 #endif
 
+// A mission with <scenarios>: the robust route, or the best of a departure window.
+int run_plan_scenarios(Mission mission, const PlanOptions& o, const ExecutorConfig& config) {
+  if (!o.from.empty()) throw InputError("--from: replanning is not available for missions with <scenarios>");
+  if (config.level != ParallelLevel::expansion) {
+    throw InputError(std::string("--level ") + to_string(config.level) +
+                     ": missions with <scenarios> run at the expansion level");
+  }
+  const ScenarioPlanner planner(std::move(mission));
+  const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(planner.traversers(), config);
+  ScenarioRequest request;
+  request.executor = executor.get();
+  request.max_labels_per_node = static_cast<std::size_t>(o.max_labels);
+  request.depart_time = base_request(planner.scenario(0), o).depart_time;
+  std::vector<DepartureCandidate> candidates;
+  PlanResult result;
+  if (o.depart_window.empty()) {
+    result = planner.plan(request);
+  } else {
+    // The objective is an arrival: departures compete on it minus the departure.
+    bool have = false;
+    for (const double t : departure_times(parse_departure_window(o.depart_window, mission_clock(planner.mission())))) {
+      request.depart_time = t;
+      PlanResult r = planner.plan(request);
+      const double travel = r.status == SearchStatus::ok ? r.scenarios->value - t : infeasible_time;
+      candidates.push_back({t, r.status, travel});
+      if (!have || (r.status == SearchStatus::ok &&
+                    (result.status != SearchStatus::ok || travel < result.scenarios->value - result.depart_time))) {
+        result = std::move(r);
+        have = true;
+      }
+    }
+  }
+  return report_plan(planner.scenario(0), o, result, config, candidates, process_cpu_seconds());
+}
+
 int run_plan(int argc, char** argv, const PlanOptions& o) {
   Mission mission = read_mission(o.mission);
+  if (!o.scenario.empty()) {
+    if (!mission.scenarios) throw InputError("--scenario " + o.scenario + ": the mission has no <scenarios>");
+    const std::vector<Scenario>& list = mission.scenarios->scenarios;
+    const auto it = std::find_if(list.begin(), list.end(), [&](const Scenario& s) { return s.name == o.scenario; });
+    if (it == list.end()) throw InputError("--scenario " + o.scenario + ": no scenario of that name in " + o.mission);
+    mission = scenario_mission(mission, static_cast<std::size_t>(it - list.begin()));
+  }
+  if (mission.scenarios) {
+    if (!o.current.empty()) throw InputError("--current: not available for missions with <scenarios>");
+    check_exports(mission.geodetic.has_value(), o.exports);
+    check_outputs(o.output, o.exports);
+    if (o.spacing > 0.0) mission.grid.spacing = o.spacing;
+    if (o.sectors > 0) mission.grid.sectors = o.sectors;
+    if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
+    if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
+    return run_plan_scenarios(std::move(mission), o, executor_config(o));
+  }
   if (!o.current.empty()) {
     if (mission.current.model != "netcdf") throw InputError("--current: the mission's current model is not netcdf");
     mission.current.files = o.current;
@@ -376,8 +459,15 @@ struct EvaluateCliOptions {
 int run_evaluate(const EvaluateCliOptions& o) {
   if (o.straight == !o.route.empty()) throw InputError("evaluate: give either a ROUTE file or --straight");
   check_outputs(o.output, o.exports);
-  const Planner planner(read_mission(o.mission));
+  Mission read = read_mission(o.mission);
+  std::unique_ptr<ScenarioPlanner> scenarios;
+  if (read.scenarios) {
+    scenarios = std::make_unique<ScenarioPlanner>(read);
+    read = scenario_mission(read, 0);  // the first scenario checks and reads the route
+  }
+  const Planner planner(std::move(read));
   const Mission& mission = planner.mission();
+  std::vector<int> committed;  // a result's own profiles, flown in every scenario
   check_exports(mission.geodetic.has_value(), o.exports);
   std::vector<Vec2> waypoints;
   EvaluateOptions options;
@@ -401,6 +491,16 @@ int run_evaluate(const EvaluateCliOptions& o) {
                               (!planned.geo || (planned.geo->origin.lon == mission.geodetic->origin.lon &&
                                                 planned.geo->origin.lat == mission.geodetic->origin.lat));
       if (same_frame) waypoints = route_positions(planned);
+      // Its profiles are committed when they index the same table.
+      bool same_table = planned.profiles.size() == planner.profiles().size();
+      for (std::size_t p = 0; same_table && p < planned.profiles.size(); ++p) {
+        same_table = planned.profiles[p].climb_to == planner.profiles()[p].climb_to &&
+                     planned.profiles[p].dive_to == planner.profiles()[p].dive_to;
+      }
+      for (const Leg& leg : planned.legs) same_table = same_table && leg.profile >= 0;
+      if (same_frame && same_table && route.includes_start) {
+        for (const Leg& leg : planned.legs) committed.push_back(leg.profile);
+      }
     }
     if (!route.includes_start) {
       waypoints.insert(waypoints.begin(), mission.start);
@@ -414,15 +514,21 @@ int run_evaluate(const EvaluateCliOptions& o) {
   PlanOptions as_plan;
   as_plan.at = o.at;
   options.depart_time = base_request(planner, as_plan).depart_time;
-  const PlanResult result = planner.evaluate(waypoints, options);
+  const PlanResult result =
+      scenarios ? scenarios->evaluate(waypoints, committed, options) : planner.evaluate(waypoints, options);
   write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << result_json(result);
   } else if (result.status == SearchStatus::ok) {
     print_route_line(mission, result, "route flown");
+    print_scenarios(result);
+  } else if (result.scenarios && result.infeasible_legs.empty()) {
+    std::cout << "no one profile per leg lets the route be flown in every scenario\n";
   } else {
-    std::cout << "leg " << result.infeasible_legs.front() + 1 << " of " << result.legs.size() << " cannot be flown ("
-              << result.reason << "): " << result.reason_message << "\n";
+    if (result.scenarios) std::cout << "scenario '" << result.scenarios->legs_scenario << "': ";
+    std::cout << "leg " << result.infeasible_legs.front() + 1 << " of " << result.legs.size() << " cannot be flown";
+    if (!result.reason.empty()) std::cout << " (" << result.reason << "): " << result.reason_message;
+    std::cout << "\n";
   }
   return result.status == SearchStatus::ok ? exit_code_ok : exit_code_no_route;
 }
@@ -627,6 +733,12 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--spacing", plan.spacing, "Override the mission's grid spacing (length units; m for geodetic)")
       ->check(CLI::PositiveNumber);
   plan_cmd->add_option("--sectors", plan.sectors, "Override the mission's grid sectors (1..4)")->check(CLI::Range(1, 4));
+  plan_cmd->add_option("--max-labels", plan.max_labels,
+                       "Missions with <scenarios>: keep at most N labels per node, an approximation that reports "
+                       "its gap (0: exact)")
+      ->check(CLI::Range(0, 1000000));
+  plan_cmd->add_option("--scenario", plan.scenario,
+                       "Missions with <scenarios>: plan this scenario alone (its own optimum)");
   plan_cmd->add_option("--export", plan.exports,
                        "FORMAT:PATH or PATH.EXT, repeatable: goto, yo, kml, geojson, gpx, csv, netcdf "
                        "(auvplan --formats, docs/exports.md)");

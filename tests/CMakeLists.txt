@@ -23,6 +23,7 @@ set(AUVPLAN_TEST_SOURCES
   test_hostile.cpp
   test_times.cpp
   test_diagnose.cpp
+  test_scenarios.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
@@ -48,6 +49,7 @@ add_dependencies(test_forecast_planning auvplan)
 add_dependencies(test_route_tools auvplan)
 add_dependencies(test_netcdf_schema auvplan)
 add_dependencies(test_hostile auvplan)
+add_dependencies(test_scenarios auvplan)
 if(AUVPLAN_WITH_MPI)
   add_dependencies(test_mpi auvplan)
 endif()

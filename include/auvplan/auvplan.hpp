@@ -15,6 +15,7 @@
 #include "auvplan/profiles.hpp"
 #include "auvplan/safe_io.hpp"
 #include "auvplan/progress.hpp"
+#include "auvplan/scenarios.hpp"
 #include "auvplan/search.hpp"
 #include "auvplan/times.hpp"
 #include "auvplan/traverse.hpp"

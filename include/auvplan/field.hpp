@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,6 +72,8 @@ struct CurrentConfig {
   std::vector<std::string> files;                          // netcdf: forecast files (absolute paths)
   std::vector<std::pair<std::string, std::string>> variables;  // netcdf: role -> variable name overrides
   std::vector<std::string> file_time_origins;  // netcdf: per file, ISO 8601 UTC date of dateless time units ("" none)
+  /// netcdf: use only this time record (0-based, in time order) as a steady field.
+  std::optional<std::size_t> record;
   std::string source = "<current>";  // for error messages: where the config came from
 };
 

@@ -59,6 +59,31 @@ struct StraightLineTime {
   double travel_time = 0.0;    // time units; infinity when the line cannot be flown
   std::string reason;          // infeasible: a code of diagnose.hpp
   std::string reason_message;
+/// One scenario's times of a route planned or flown over several scenarios.
+struct ScenarioTimes {
+  std::string name;
+  double weight = 1.0;                   // normalised (dimensionless)
+  double travel_time = infeasible_time;  // time units; infinite when the route cannot be flown there
+  double arrival_time = infeasible_time; // time units
+};
+
+/// What a route over <scenarios> adds to a result (include/auvplan/scenarios.hpp).
+struct ScenarioSummary {
+  std::string objective;               // "worst" | "expected"
+  double value = infeasible_time;      // the objective of the arrivals (an arrival time, time units)
+  std::vector<ScenarioTimes> scenarios;
+  std::string legs_scenario;           // whose times the legs show: the one that arrives last
+  std::string no_route_scenario;       // no route: a scenario without a route of its own (empty: each
+                                       // has one, but none serves them all)
+  /// No route over the scenarios has an objective below this (time units):
+  /// `value` when the search is exact; lower with a label cap (the gap it may leave).
+  double lower_bound = infeasible_time;
+  std::uint64_t label_cap = 0;         // labels kept per node; 0: exact search
+  std::uint64_t labels_discarded = 0;  // labels the cap dropped
+  std::uint64_t labels_created = 0;    // search statistics (zero for evaluations)
+  std::uint64_t labels_expanded = 0;
+  std::uint64_t nodes_labelled = 0;
+  std::uint64_t max_labels_per_node = 0;
 };
 
 struct PlanResult {
@@ -80,6 +105,8 @@ struct PlanResult {
   std::string reason;
   std::string reason_message;
   std::optional<StraightLineTime> straight;  // set by fly_straight_line (diagnose.hpp) when asked for
+  /// Missions with <scenarios>: the objective and every scenario's times.
+  std::optional<ScenarioSummary> scenarios;
 };
 
 /// The points a route passes: the first leg's start, then every leg's end

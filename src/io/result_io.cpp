@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <filesystem>
@@ -75,6 +76,32 @@ std::string result_xml(const PlanResult& r) {
     set(summary, "reason_message", r.reason_message);
   }
   set(summary, "legs", static_cast<int>(r.legs.size()));
+
+  if (r.scenarios) {
+    // <scenarios objective value legs_scenario [no_route_scenario]> with one
+    // <scenario name weight travel_time arrival_time> each (times absent when
+    // the route cannot be flown there).
+    const ScenarioSummary& sc = *r.scenarios;
+    pugi::xml_node node = root.append_child("scenarios");
+    set(node, "objective", sc.objective);
+    if (std::isfinite(sc.value)) set(node, "value", sc.value);
+    if (sc.label_cap > 0) {
+      if (std::isfinite(sc.lower_bound)) set(node, "lower_bound", sc.lower_bound);
+      set(node, "label_cap", sc.label_cap);
+      set(node, "labels_discarded", sc.labels_discarded);
+    }
+    if (!sc.legs_scenario.empty()) set(node, "legs_scenario", sc.legs_scenario);
+    if (!sc.no_route_scenario.empty()) set(node, "no_route_scenario", sc.no_route_scenario);
+    for (const ScenarioTimes& t : sc.scenarios) {
+      pugi::xml_node s = node.append_child("scenario");
+      set(s, "name", t.name);
+      set(s, "weight", t.weight);
+      if (std::isfinite(t.arrival_time)) {
+        set(s, "travel_time", t.travel_time);
+        set(s, "arrival_time", t.arrival_time);
+      }
+    }
+  }
 
   pugi::xml_node stats = root.append_child("stats");
   set(stats, "algorithm", r.stats.algorithm);
@@ -169,6 +196,21 @@ PlanResult parse_result_xml(const std::string& text, const std::string& path) {
   r.reason = summary.optional_text("reason").value_or("");
   r.reason_message = summary.optional_text("reason_message").value_or("");
 
+  if (const pugi::xml_node sc = root.child("scenarios")) {
+    const io::XmlElementReader sr(sc, path);
+    ScenarioSummary scenario_summary;
+    scenario_summary.objective = sr.optional_text("objective").value_or("worst");
+    scenario_summary.value = sr.number_or("value", infeasible_time);
+    scenario_summary.legs_scenario = sr.optional_text("legs_scenario").value_or("");
+    scenario_summary.no_route_scenario = sr.optional_text("no_route_scenario").value_or("");
+    for (const pugi::xml_node& s : sc.children("scenario")) {
+      const io::XmlElementReader t(s, path);
+      scenario_summary.scenarios.push_back({t.required_text("name"), t.number_or("weight", 1.0),
+                                   t.number_or("travel_time", infeasible_time),
+                                   t.number_or("arrival_time", infeasible_time)});
+    }
+    r.scenarios = std::move(scenario_summary);
+  }
   for (const pugi::xml_node& p : root.child("profiles").children("profile")) {
     const io::XmlElementReader pr(p, path);
     r.profiles.push_back({pr.required_number("climb_to"), pr.required_number("dive_to")});
@@ -261,6 +303,29 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
   if (r.status != SearchStatus::ok) {
     j["reason"] = r.reason.empty() ? nlohmann::json() : nlohmann::json(r.reason);
     j["reason_message"] = r.reason_message.empty() ? nlohmann::json() : nlohmann::json(r.reason_message);
+  if (r.scenarios) {
+    const ScenarioSummary& sc = *r.scenarios;
+    j["objective"] = {{"kind", sc.objective}, {"value", finite_or_null(sc.value)}};
+    if (sc.label_cap > 0) {
+      // An approximation: the optimum lies in [lower_bound, value].
+      j["objective"]["lower_bound"] = finite_or_null(sc.lower_bound);
+      j["objective"]["label_cap"] = sc.label_cap;
+      j["objective"]["labels_discarded"] = sc.labels_discarded;
+    }
+    nlohmann::json list = nlohmann::json::array();
+    for (const ScenarioTimes& t : sc.scenarios) {
+      list.push_back({{"name", t.name},
+                      {"weight", t.weight},
+                      {"travel_time", finite_or_null(t.travel_time)},
+                      {"arrival_time", finite_or_null(t.arrival_time)}});
+    }
+    j["scenarios"] = std::move(list);
+    j["legs_scenario"] = sc.legs_scenario;
+    if (!sc.no_route_scenario.empty()) j["no_route_scenario"] = sc.no_route_scenario;
+    j["stats"]["labels_created"] = sc.labels_created;
+    j["stats"]["labels_expanded"] = sc.labels_expanded;
+    j["stats"]["nodes_labelled"] = sc.nodes_labelled;
+    j["stats"]["max_labels_per_node"] = sc.max_labels_per_node;
   }
   if (!departures.empty()) {
     nlohmann::json sweep = nlohmann::json::array();
