@@ -483,8 +483,8 @@ TEST(Hostile, LenientOptionsAreRefused) {
   refused({"evaluate", mission, "--straight", "--profile", "0:inf"}, "--profile '0:inf'");
   refused({"evaluate", mission, "--straight", "--profile", "50:10"}, "--profile '50:10': needs 0 <= TOP <= BOTTOM");
   refused({"sample", mission, "--band", "0:inf"}, "--band '0:inf'");
-  refused({"sample", mission, "--times", "nan"}, "--times: nan is not a finite time");
-  refused({"plan", mission, "--at", "5x"}, "--at '5x': expected a time");
+  refused({"sample", mission, "--times", "nan"}, "--times 'nan': expected");
+  refused({"plan", mission, "--at", "5x"}, "--at '5x': expected");
   refused({"plan", mission, "--depart-window", "0:100000:1"}, "more than 100000 departures");
   refused({"plan", mission, "--worker-timeout", "inf"}, "--worker-timeout");
   EXPECT_EQ(departure_times(parse_departure_window("0:99999:1")).size(), 100000u);
