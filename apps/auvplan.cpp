@@ -57,6 +57,7 @@ struct PlanOptions {
   std::vector<std::string> exports;  // FORMAT:PATH
   int max_waypoints = 8;
   bool quiet = false;
+  std::string refine;  // "on" | "off"; empty: the mission's <search refine>
 };
 
 // Rejects --export requests the mission cannot satisfy, before anything runs
@@ -319,6 +320,7 @@ int run_plan(int argc, char** argv, const PlanOptions& o) {
   check_exports(mission.geodetic.has_value(), o.exports);
   if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
   if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
+  if (!o.refine.empty()) mission.search.refine = o.refine == "on";
   const ExecutorConfig config = executor_config(o);
   if (config.kind == ExecutorKind::mpi || config.kind == ExecutorKind::hybrid) {
 #ifdef AUVPLAN_HAVE_MPI
@@ -344,19 +346,6 @@ struct EvaluateCliOptions {
   bool straight = false;
   bool json = false;
 };
-
-// The straight line from start to goal, cut into legs no longer than the grid
-// spacing, so each leg can take its own best profile.
-std::vector<Vec2> straight_line(const Mission& mission) {
-  const double length = norm(mission.goal - mission.start);
-  const auto legs = static_cast<int>(std::max(1.0, std::ceil(length / mission.grid.spacing - 1e-9)));
-  std::vector<Vec2> points;
-  for (int i = 0; i <= legs; ++i) {
-    const double f = static_cast<double>(i) / legs;
-    points.push_back(i == legs ? mission.goal : mission.start + f * (mission.goal - mission.start));
-  }
-  return points;
-}
 
 int run_evaluate(const EvaluateCliOptions& o) {
   if (o.straight == !o.route.empty()) throw InputError("evaluate: give either a ROUTE file or --straight");
@@ -507,6 +496,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--from", plan.from, "Replan from here: LON,LAT (geodetic missions) or X,Y");
   plan_cmd->add_option("--at", plan.at, "Replan departing at this time: ISO 8601 UTC (geodetic) or mission time units");
   plan_cmd->add_option("--current", plan.current, "Replan with these newer forecast files (netcdf missions)");
+  plan_cmd->add_option("--refine", plan.refine,
+                       "on: refine the graph route toward the continuous optimum (free waypoints) | off: the "
+                       "graph route (default: the mission's <search refine>, on)")
+      ->check(CLI::IsMember({"on", "off"}));
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress display on stderr");
   plan_cmd->add_option("--export", plan.exports,
                        "FORMAT:PATH, repeatable: goto, yo, kml, geojson, gpx, csv, netcdf (docs/exports.md)");

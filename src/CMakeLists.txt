@@ -9,6 +9,7 @@ add_library(auvplan_core STATIC
   traverse/edge_traverser.cpp
   grid/grid.cpp
   search/time_dependent_search.cpp
+  refine/route_refiner.cpp
   core/planner.cpp
   parallel/chunked_executor.cpp
   parallel/local_executors.cpp

@@ -19,6 +19,7 @@ set(AUVPLAN_TEST_SOURCES
   test_forecast_planning.cpp
   test_route_tools.cpp
   test_geo_frame.cpp
+  test_refine.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)

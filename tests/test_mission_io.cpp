@@ -171,6 +171,10 @@ TEST(MissionXml, SearchAndIntegrationAreRead) {
   EXPECT_EQ(astar.search.algorithm, SearchAlgorithm::astar);
   const Mission no_algorithm = parse_mission(mission_xml("<search/>"), "small");
   EXPECT_EQ(no_algorithm.search.algorithm, SearchAlgorithm::astar);
+  // Refinement is on unless the mission turns it off.
+  EXPECT_TRUE(no_algorithm.search.refine);
+  EXPECT_TRUE(parse_mission(mission_xml(R"(<search refine="on"/>)"), "small").search.refine);
+  EXPECT_FALSE(parse_mission(mission_xml(R"(<search refine="off"/>)"), "small").search.refine);
 }
 
 TEST(MissionXml, StartTimeAndNumberSyntax) {
@@ -247,6 +251,7 @@ TEST(MissionXml, ErrorsNameTheSourceElementAttributeAndValue) {
       {mission_xml(R"(<integration tolerance="-1"/>)"), {"src: <integration tolerance=\"-1\">"}},
       {mission_xml(R"(<integration min_steps="4"/>)"), {"src: <integration min_steps=\"4\">", "unknown"}},
       {mission_xml(R"(<search algorithm="bfs"/>)"), {"src: <search algorithm=\"bfs\">"}},
+      {mission_xml(R"(<search refine="yes"/>)"), {"src: <search refine=\"yes\">", "'on' or 'off'"}},
       {mission_xml(R"(<dive_profiles z_max="-1"/>)"), {"src: <dive_profiles> z_max=-1"}},
   };
   for (const Case& c : cases) {

@@ -34,8 +34,11 @@ constexpr double paper_W0 = 0.5;
 constexpr double z_surface = 15.0;  // m: the surface layer's depth
 constexpr double wind_frequency = paper_d * paper_omega;
 
+// The graph route: its legs follow the grid (tests/test_refine.cpp refines it).
 Mission paper_mission() {
-  return auvplan::read_mission(auvplan::testing::source_path("examples/paper-meandering-jet.xml"));
+  Mission m = auvplan::read_mission(auvplan::testing::source_path("examples/paper-meandering-jet.xml"));
+  m.search.refine = false;
+  return m;
 }
 
 /// W(t) = W0 cos(d omega t), eq. (5).

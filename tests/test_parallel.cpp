@@ -22,7 +22,12 @@ using namespace auvplan;
 using auvplan::testing::source_path;
 using auvplan::testing::test_seed;
 
-Mission paper_mission() { return read_mission(source_path("examples/paper-meandering-jet.xml")); }
+// The graph search across executors (tests/test_refine.cpp: the refinement's).
+Mission paper_mission() {
+  Mission m = read_mission(source_path("examples/paper-meandering-jet.xml"));
+  m.search.refine = false;
+  return m;
+}
 
 // A random jet mission small enough to plan many times.
 Mission random_mission(std::mt19937_64& rng) {

@@ -603,6 +603,7 @@ Mission base_mission() {
   m.vehicle.speed = 1.0;
   m.current.model = "meandering_jet";
   m.search.algorithm = SearchAlgorithm::dijkstra;
+  m.search.refine = false;  // these tests check the graph search (tests/test_refine.cpp the refinement)
   return m;
 }
 
@@ -735,6 +736,7 @@ Mission random_mission(std::mt19937_64& rng) {
   Mission m;
   m.name = "random";
   m.source = "<random>";
+  m.search.refine = false;  // the graph search's routes
   const double x0 = uniform(-3.0, 1.0);
   const double y0 = uniform(-4.0, -0.5);
   m.region = {x0, x0 + uniform(2.0, 8.0), y0, y0 + uniform(2.0, 6.0)};

@@ -210,6 +210,7 @@ Mission zermelo_mission(int sectors, double spacing, SearchAlgorithm algorithm) 
   m.current.model = "linear_shear";
   m.current.parameters = {{"shear", shear}};
   m.search.algorithm = algorithm;
+  m.search.refine = false;  // the graph's convergence (tests/test_refine.cpp refines it)
   return m;
 }
 

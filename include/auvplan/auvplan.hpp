@@ -11,6 +11,7 @@
 #include "auvplan/mission.hpp"
 #include "auvplan/planner.hpp"
 #include "auvplan/profiles.hpp"
+#include "auvplan/refine.hpp"
 #include "auvplan/search.hpp"
 #include "auvplan/traverse.hpp"
 #include "auvplan/version.hpp"

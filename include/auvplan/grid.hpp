@@ -37,6 +37,15 @@ class SearchGraph {
   virtual std::size_t out_edges(NodeId u, std::span<NodeId> heads) const = 0;
 };
 
+/// Where nodes are: what an executor needs to cost edges between them
+/// (a search grid, or the free points of a route being refined).
+class NodePositions {
+ public:
+  virtual ~NodePositions() = default;
+  /// Frame coordinates of node `id` (length units).
+  [[nodiscard]] virtual Vec2 position(NodeId id) const = 0;
+};
+
 struct GridConfig {
   int sectors = 3;       // n of the n-sector grid, 1..4
   double spacing = 0.0;  // vertex spacing (length units: dimensionless or m), > 0
@@ -50,7 +59,7 @@ struct GridOffset {
 /// The offsets of the n-sector stencil, ordered by angle from +x counter-clockwise.
 [[nodiscard]] std::vector<GridOffset> sector_offsets(int sectors);
 
-class Grid final : public SearchGraph {
+class Grid final : public SearchGraph, public NodePositions {
  public:
   /// `navigable(p)` decides whether a vertex at p is kept (land and no-data
   /// points are not); it must accept the start and the goal. Throws InputError
@@ -62,7 +71,7 @@ class Grid final : public SearchGraph {
   std::size_t max_out_degree() const override { return max_degree_; }
   std::size_t out_edges(NodeId u, std::span<NodeId> heads) const override;
 
-  [[nodiscard]] Vec2 position(NodeId id) const { return positions_[id]; }
+  [[nodiscard]] Vec2 position(NodeId id) const override { return positions_[id]; }
   [[nodiscard]] NodeId start() const noexcept { return start_; }
   [[nodiscard]] NodeId goal() const noexcept { return goal_; }
   [[nodiscard]] int columns() const noexcept { return columns_; }

@@ -54,6 +54,8 @@ struct IntegrationConfig {
 
 struct SearchConfig {
   SearchAlgorithm algorithm = SearchAlgorithm::astar;
+  /// Refine the graph route toward the continuous optimum (auvplan/refine.hpp).
+  bool refine = true;
 };
 
 struct Mission {

@@ -93,8 +93,9 @@ inline constexpr int default_parallel_lookahead = 4;
 /// An EdgeCostBatch that also reports what it did.
 class EdgeCostExecutor : public EdgeCostBatch {
  public:
-  /// Called before a search on `grid`: tasks name its nodes.
-  virtual void begin_search(const Grid& grid) = 0;
+  /// Called before a search on `nodes` (a grid, or a route being refined):
+  /// tasks name its nodes, whose positions are read when a batch is costed.
+  virtual void begin_search(const NodePositions& nodes) = 0;
   /// Called after the search (the start of a serial phase).
   virtual void end_search() {}
   [[nodiscard]] virtual TraverseCounters counters() const = 0;

@@ -9,6 +9,7 @@
 
 #include "auvplan/mission.hpp"
 #include "auvplan/parallel.hpp"
+#include "auvplan/refine.hpp"
 #include "auvplan/search.hpp"
 #include "auvplan/traverse.hpp"
 
@@ -43,6 +44,8 @@ struct PlanStats {
   std::string level = "expansion";
   int workers = 1;
   double search_seconds = 0.0;  // wall time of the search alone (s)
+  double refine_seconds = 0.0;  // wall time of the refinement (s); 0 when it is off
+  std::uint64_t refine_evaluations = 0;  // edges costed by the refinement (each with every profile)
   double total_seconds = 0.0;   // wall time of the whole plan call, set-up included (s)
 };
 
@@ -60,6 +63,9 @@ struct PlanResult {
   double depart_time = 0.0;    // time units
   double arrival_time = 0.0;   // time units; infinity when there is no route
   double travel_time = 0.0;    // arrival_time - depart_time
+  /// The graph search's travel time (time units), before refinement;
+  /// infinity when the graph has no route. Equal to travel_time when unrefined.
+  double graph_travel_time = 0.0;
   double distance = 0.0;       // sum of leg lengths (length units)
   std::vector<Leg> legs;
   std::vector<DiveProfile> profiles;
@@ -87,6 +93,7 @@ struct PlanRequest {
   std::optional<Vec2> start;          // overrides the mission's start position (length units)
   EdgeCostExecutor* executor = nullptr;  // null: a serial executor of the planner's own
   SearchProgress* progress = nullptr;    // told how far the search has got
+  std::optional<bool> refine;            // overrides the mission's <search refine>
 };
 
 class Planner {
@@ -111,6 +118,10 @@ class Planner {
 
  private:
   [[nodiscard]] std::shared_ptr<const Grid> make_grid(Vec2 start) const;
+  /// Whether a free waypoint may be used: as a grid vertex may (region, lon/lat region, water).
+  [[nodiscard]] bool admissible(Vec2 p) const;
+  [[nodiscard]] RoutePlan refine(RoutePlan graph_route, const Grid& grid, std::uint64_t nodes_expanded, double depart,
+                                 EdgeCostExecutor& executor, PlanStats& stats) const;
 
   Mission mission_;
   std::shared_ptr<const CurrentField> field_;
@@ -149,6 +160,13 @@ struct DepartureCandidate {
 /// The profiles a mission uses: Table I from its <dive_profiles>, or one band
 /// spanning the field's depth range when it has none.
 [[nodiscard]] std::vector<DiveProfile> mission_profiles(const Mission& mission, const CurrentField& field);
+
+/// The straight line from the mission's start to its goal, cut into legs no
+/// longer than the grid spacing so that each leg can take its own best profile
+/// (what `auvplan evaluate --straight` flies). Frame coordinates.
+[[nodiscard]] std::vector<Vec2> straight_line(const Mission& mission);
+/// The same from `start` (a replanning start) to the mission's goal.
+[[nodiscard]] std::vector<Vec2> straight_line(const Mission& mission, Vec2 start);
 
 /// Re-simulates a route with fixed profiles, one per leg (profiles[i] is used from
 /// positions[i] to positions[i+1]): the arrival time at each position when leaving

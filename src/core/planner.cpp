@@ -1,5 +1,6 @@
 #include "auvplan/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -10,6 +11,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "auvplan/error.hpp"
+#include "auvplan/refine.hpp"
 #include "field/netcdf_field.hpp"
 #include "parallel/tsan_annotations.hpp"
 
@@ -183,13 +185,26 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   result.stats.integration_steps = counters_after.integration_steps - counters_before.integration_steps;
   result.stats.search_seconds = search_seconds;
 
+  // The graph route as a route plan (profiles[i] is the leg out of points[i]).
+  RoutePlan graph_route;
   if (found.status == SearchStatus::ok) {
-    for (std::size_t i = 1; i < found.nodes.size(); ++i) {
-      result.legs.push_back(make_leg(*traverser_, grid->position(found.nodes[i - 1]), grid->position(found.nodes[i]),
-                                     found.times[i - 1], found.times[i], found.profiles[i]));
+    for (const NodeId v : found.nodes) graph_route.points.push_back(grid->position(v));
+    graph_route.times = found.times;
+    graph_route.profiles.assign(found.profiles.begin() + 1, found.profiles.end());
+  }
+  const RoutePlan route =
+      request.refine.value_or(mission_.search.refine)
+          ? refine(std::move(graph_route), *grid, found.stats.nodes_expanded, depart, *executor, result.stats)
+          : std::move(graph_route);
+  result.graph_travel_time = found.status == SearchStatus::ok ? found.times.back() - depart : infeasible_time;
+  if (route.feasible()) {
+    result.status = SearchStatus::ok;
+    for (std::size_t i = 0; i + 1 < route.points.size(); ++i) {
+      result.legs.push_back(make_leg(*traverser_, route.points[i], route.points[i + 1], route.times[i],
+                                     route.times[i + 1], route.profiles[i]));
       result.distance += result.legs.back().length;
     }
-    result.arrival_time = found.times.back();
+    result.arrival_time = route.times.back();
     result.travel_time = result.arrival_time - depart;
   } else {
     result.arrival_time = infeasible_time;
@@ -197,6 +212,57 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   }
   result.stats.total_seconds = seconds_since(t_total);
   return result;
+}
+
+bool Planner::admissible(Vec2 p) const {
+  if (!mission_.region.contains(p)) return false;
+  if (mission_.geodetic &&
+      !mission_.geodetic->contains(LocalFrame(mission_.geodetic->origin.lon, mission_.geodetic->origin.lat).to_geo(p))) {
+    return false;
+  }
+  return field_->is_water(p.x, p.y);
+}
+
+RoutePlan Planner::refine(RoutePlan graph_route, const Grid& grid, std::uint64_t nodes_expanded, double depart,
+                          EdgeCostExecutor& executor, PlanStats& stats) const {
+  const Vec2 start = grid.position(grid.start());
+  const auto t_refine = std::chrono::steady_clock::now();
+  const WaypointCheck check = [this](Vec2 p) { return admissible(p); };
+  std::vector<RoutePlan> starts;
+  starts.push_back(std::move(graph_route));
+  // The straight line, where its waypoints may be used.
+  const std::vector<Vec2> line = straight_line(mission_, start);
+  std::uint64_t line_evaluations = 0;
+  if (std::all_of(line.begin(), line.end(), check)) {
+    starts.push_back(fly_route(line, depart, executor));
+    line_evaluations = line.size() - 1;
+  }
+  RefineSettings settings;
+  // Legs down to a quarter of the grid spacing, or a 64th of the distance
+  // where that is longer; at most as many edges as the plain search would
+  // cost for the nodes it expanded (the same on every executor), so the
+  // refined plan takes about twice the search's time at most, or 40000
+  // (edge, profile) pairs where that is more (docs/design.md).
+  settings.leg_length = std::max(0.25 * mission_.grid.spacing, norm(mission_.goal - start) / 64.0);
+  settings.max_evaluations = std::max<std::uint64_t>(40000 / traverser_->profile_count(), nodes_expanded * grid.max_out_degree());
+  RefineStats refine_stats;
+  RoutePlan refined = refine_route(starts, check, settings, executor, &refine_stats);
+  stats.refine_evaluations = refine_stats.evaluations + line_evaluations;
+  stats.refine_seconds = seconds_since(t_refine);
+  return refined;
+}
+
+std::vector<Vec2> straight_line(const Mission& mission) { return straight_line(mission, mission.start); }
+
+std::vector<Vec2> straight_line(const Mission& mission, Vec2 start) {
+  const double length = norm(mission.goal - start);
+  const auto legs = static_cast<int>(std::max(1.0, std::ceil(length / mission.grid.spacing - 1e-9)));
+  std::vector<Vec2> points;
+  for (int i = 0; i <= legs; ++i) {
+    const double f = static_cast<double>(i) / legs;
+    points.push_back(i == legs ? mission.goal : start + f * (mission.goal - start));
+  }
+  return points;
 }
 
 std::vector<double> simulate_route(const EdgeTraverser& traverser, std::span<const Vec2> positions,

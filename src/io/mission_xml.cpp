@@ -265,7 +265,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
 
   if (root.child("search")) {
     const XmlElementReader search(required_child(root, "search", source), source);
-    search.reject_unknown_attributes({"algorithm"});
+    search.reject_unknown_attributes({"algorithm", "refine"});
     const std::string algorithm = search.optional_text("algorithm").value_or("astar");
     if (algorithm == "astar") {
       m.search.algorithm = SearchAlgorithm::astar;
@@ -274,6 +274,9 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
     } else {
       search.fail("algorithm", "must be 'astar' or 'dijkstra'");
     }
+    const std::string refine = search.optional_text("refine").value_or("on");
+    if (refine != "on" && refine != "off") search.fail("refine", "must be 'on' or 'off'");
+    m.search.refine = refine == "on";
   }
   if (root.child("integration")) {
     const XmlElementReader integration(required_child(root, "integration", source), source);

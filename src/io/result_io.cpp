@@ -60,6 +60,9 @@ struct StringWriter final : pugi::xml_writer {
 
 nlohmann::json point(Vec2 p) { return nlohmann::json::array({p.x, p.y}); }
 
+// Evaluated routes have no graph route.
+bool from_search(const PlanResult& r) { return r.stats.algorithm != "evaluate"; }
+
 // JSON has no infinity; a missing route's times are null.
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
@@ -89,6 +92,7 @@ std::string result_xml(const PlanResult& r) {
     set(summary, "travel_time", r.travel_time);
     set(summary, "distance", r.distance);
   }
+  if (from_search(r) && std::isfinite(r.graph_travel_time)) set(summary, "graph_travel_time", r.graph_travel_time);
   set(summary, "legs", static_cast<int>(r.legs.size()));
 
   pugi::xml_node stats = root.append_child("stats");
@@ -107,6 +111,8 @@ std::string result_xml(const PlanResult& r) {
   set(stats, "lookahead_mode", r.stats.lookahead_mode);
   set(stats, "lookahead_hits", r.stats.lookahead_hits);
   set(stats, "search_seconds", r.stats.search_seconds);
+  set(stats, "refine_seconds", r.stats.refine_seconds);
+  set(stats, "refine_evaluations", r.stats.refine_evaluations);
   set(stats, "total_seconds", r.stats.total_seconds);
 
   pugi::xml_node profiles = root.append_child("profiles");
@@ -175,6 +181,7 @@ PlanResult read_result_xml(const std::string& path) {
   r.arrival_time = summary.number_or("arrival_time", infeasible_time);
   r.travel_time = summary.number_or("travel_time", infeasible_time);
   r.distance = summary.number_or("distance", 0.0);
+  r.graph_travel_time = summary.number_or("graph_travel_time", r.travel_time);
 
   for (const pugi::xml_node& p : root.child("profiles").children("profile")) {
     const io::XmlElementReader pr(p, path);
@@ -205,6 +212,7 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
   j["status"] = to_string(r.status);
   j["depart_time"] = r.depart_time;
   j["travel_time"] = finite_or_null(r.travel_time);
+  if (from_search(r)) j["graph_travel_time"] = finite_or_null(r.graph_travel_time);
   j["arrival_time"] = finite_or_null(r.arrival_time);
   j["distance"] = r.distance;
   std::optional<LocalFrame> frame;
@@ -255,6 +263,8 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                 {"lookahead_mode", r.stats.lookahead_mode},
                 {"lookahead_hits", r.stats.lookahead_hits},
                 {"search_seconds", r.stats.search_seconds},
+                {"refine_seconds", r.stats.refine_seconds},
+                {"refine_evaluations", r.stats.refine_evaluations},
                 {"total_seconds", r.stats.total_seconds}};
   if (cpu_seconds >= 0.0) j["stats"]["cpu_seconds"] = cpu_seconds;
   if (!r.infeasible_legs.empty()) j["infeasible_legs"] = r.infeasible_legs;

@@ -36,7 +36,7 @@ void WorkSplitter::expansion_chunks(std::span<const int> edge_steps, std::uint32
   });
 }
 
-void SplitBatch::prepare(const Grid& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks) {
+void SplitBatch::prepare(const NodePositions& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks) {
   edges.clear();
   steps.clear();
   chunks.clear();

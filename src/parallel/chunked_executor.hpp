@@ -52,7 +52,7 @@ struct SplitBatch {
   std::vector<double> times;  // times[e * P + p]
 
   /// Lays out `tasks` (chunks are left to the caller).
-  void prepare(const Grid& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks);
+  void prepare(const NodePositions& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks);
   /// The best profile of every edge, in profile order.
   void reduce(std::span<EdgeCost> costs, std::uint32_t profiles) const;
 };
@@ -66,7 +66,7 @@ class BatchSplitter {
   /// profiles level; `expansion_parallelism` how many chunks the expansion
   /// level wants about 4 of per unit.
   template <class RunRound>
-  void evaluate(const Grid& grid, const EdgeTraverser& traverser, ParallelLevel level, std::uint32_t workers,
+  void evaluate(const NodePositions& grid, const EdgeTraverser& traverser, ParallelLevel level, std::uint32_t workers,
                 std::uint32_t expansion_parallelism, std::span<const EdgeTask> tasks, std::span<EdgeCost> costs,
                 RunRound&& run_round) {
     const auto profiles = static_cast<std::uint32_t>(traverser.profile_count());

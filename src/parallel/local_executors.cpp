@@ -19,7 +19,7 @@ class LocalExecutor : public EdgeCostExecutor {
  public:
   LocalExecutor(const EdgeTraverser& traverser, const ExecutorConfig& config)
       : traverser_(traverser), config_(config) {}
-  void begin_search(const Grid& grid) override { grid_ = &grid; }
+  void begin_search(const NodePositions& nodes) override { grid_ = &nodes; }
   std::uint64_t dispatch_rounds() const override { return splitter_.rounds(); }
   const ExecutorConfig& config() const override { return config_; }
 
@@ -37,7 +37,7 @@ class LocalExecutor : public EdgeCostExecutor {
   ExecutorConfig config_;
 
  private:
-  const Grid* grid_ = nullptr;
+  const NodePositions* grid_ = nullptr;
   BatchSplitter splitter_;
 };
 

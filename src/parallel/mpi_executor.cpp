@@ -90,8 +90,8 @@ class MpiMaster final : public MpiExecutor {
     }
   }
 
-  void begin_search(const Grid& grid) override {
-    grid_ = &grid;
+  void begin_search(const NodePositions& nodes) override {
+    grid_ = &nodes;
     if (config_.idle.kind == IdlePolicy::Kind::sleep) broadcast(tag_wake);
   }
   void end_search() override {
@@ -391,7 +391,7 @@ class MpiMaster final : public MpiExecutor {
   bool oversubscribed_;
   int in_flight_limit_ = 2;
   std::size_t bundle_ = 1;
-  const Grid* grid_ = nullptr;
+  const NodePositions* grid_ = nullptr;
   bool stopped_ = false;
   bool failed_ = false;
   double worker_cpu_ = 0.0;

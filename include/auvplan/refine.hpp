@@ -1,0 +1,81 @@
+// Route refinement: moves the waypoints of a route off the grid, toward the
+// continuous optimum, after the graph search (docs/design.md, "Refinement").
+//
+// A route is a polyline start -> goal flown leg by leg, each leg on its best
+// dive profile at its departure time. The refiner takes one or more starting
+// routes (the graph route, the straight line, ...), keeps the best, and
+// improves it by forward sweeps: each interior waypoint in turn is moved to
+// the point of a small stencil around it (or of a Newton step fitted to that
+// stencil) that gives the earliest arrival at the next waypoint. Coarse
+// routes are refined first; legs are then split and refined again, until no
+// leg is longer than `RefineSettings::leg_length`. Only improving moves are
+// kept, so the result is never slower than any starting route and more effort
+// never gives a worse route.
+//
+// Every leg is costed by the executor's EdgeTraverser, exactly as the search
+// costs edges: reported times are re-simulations. Waypoints must satisfy
+// `admissible` (region, land); legs crossing land, clipped below the least
+// band or infeasible (crab limit, stall) are never used. The work done depends
+// only on the inputs, so every executor gives the same route bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "auvplan/geometry.hpp"
+#include "auvplan/parallel.hpp"
+
+namespace auvplan {
+
+/// A route: points[0] is the start, points.back() the goal; times[i] is the
+/// arrival at points[i] (times[0] the departure, time units) and profiles[i]
+/// the profile of the leg points[i] -> points[i + 1].
+struct RoutePlan {
+  std::vector<Vec2> points;    // frame coordinates (length units)
+  std::vector<double> times;   // time units
+  std::vector<int> profiles;   // indices into the traverser's profiles
+  [[nodiscard]] bool feasible() const noexcept;
+  [[nodiscard]] double arrival() const noexcept;  // infeasible_time when not feasible
+};
+
+struct RefineSettings {
+  /// Longest leg of the refined route (length units), > 0: legs are split
+  /// until none is longer.
+  double leg_length = 0.0;
+  /// Coarsest level's longest leg (length units); 0: 8 * leg_length.
+  double coarse_leg_length = 0.0;
+  /// Smallest waypoint move tried (length units); 0: 1e-3 * leg_length.
+  double min_step = 0.0;
+  /// Most forward sweeps per level.
+  int max_sweeps = 8;
+  /// Most edge evaluations (each costs every profile) of the whole refinement.
+  std::uint64_t max_evaluations = 20000;
+  /// A level stops when a sweep gains less than this fraction of the travel time.
+  double min_gain = 1e-7;
+};
+
+struct RefineStats {
+  std::uint64_t evaluations = 0;  // edges costed (each with every profile)
+  int sweeps = 0;                 // forward sweeps, all levels
+  int levels = 0;                 // leg-length levels refined
+  int start = -1;                 // index of the starting route the result grew from
+};
+
+/// Whether a waypoint may be used (inside the region, in the water).
+using WaypointCheck = std::function<bool(Vec2)>;
+
+/// Flies `points` from `depart`, each leg on its best profile at its
+/// departure, costed through `executor` one leg at a time. Times after an
+/// infeasible leg are infinite, and so are those of a leg of zero length.
+[[nodiscard]] RoutePlan fly_route(std::span<const Vec2> points, double depart, EdgeCostExecutor& executor);
+
+/// Refines the best of `starts` (each a feasible or infeasible RoutePlan with
+/// the same start, goal and departure). Returns a route no slower than any of
+/// them; when none is feasible, the first one unchanged.
+[[nodiscard]] RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& admissible,
+                                     const RefineSettings& settings, EdgeCostExecutor& executor,
+                                     RefineStats* stats = nullptr);
+
+}  // namespace auvplan
