@@ -501,8 +501,11 @@ TEST_F(JetForecast, PaperMissionMatchesTheAnalyticJetWithinTheInterpolationBound
   const Planner forecast(auvplan::read_mission(dir_->file("paper-netcdf.xml")));
   ASSERT_EQ(forecast.mission().time_origin_epoch, epoch_2000);
   ASSERT_EQ(forecast.field().model_name(), "netcdf");
-  const PlanResult a = analytic.plan();
-  const PlanResult b = forecast.plan();
+  // Graph routes: each is the optimum of its field's graph, which the bound needs.
+  auvplan::PlanRequest graph_only;
+  graph_only.refine = false;
+  const PlanResult a = analytic.plan(graph_only);
+  const PlanResult b = forecast.plan(graph_only);
   ASSERT_EQ(a.status, SearchStatus::ok);
   ASSERT_EQ(b.status, SearchStatus::ok);
   // The same grid: every vertex of the region has data.

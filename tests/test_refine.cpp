@@ -165,6 +165,26 @@ TEST(RefinePaperMission, RefineOffIsTheGraphSearchBitForBit) {
   EXPECT_LT(planner.plan(on).travel_time, off.travel_time);
 }
 
+// Replanning from a waypoint of a refined route at its time, with the rest of
+// that route passed as a starting route: never slower than flying on.
+TEST(RefineReplan, WithTheRestOfTheRouteIsNeverSlower) {
+  const Planner planner(paper_mission());
+  const PlanResult planned = planner.plan();
+  ASSERT_EQ(planned.status, SearchStatus::ok);
+  const std::vector<Vec2> points = route_positions(planned);
+  for (const std::size_t k : {planned.legs.size() / 3, 2 * planned.legs.size() / 3}) {
+    SCOPED_TRACE("from leg " + std::to_string(k));
+    PlanRequest request;
+    request.start = planned.legs[k].from;
+    request.depart_time = planned.legs[k].depart;
+    request.routes.emplace_back(points.begin() + static_cast<std::ptrdiff_t>(k), points.end());
+    const PlanResult again = planner.plan(request);
+    ASSERT_EQ(again.status, SearchStatus::ok);
+    EXPECT_EQ(again.legs.front().from, planned.legs[k].from);
+    EXPECT_LE(again.arrival_time, planned.arrival_time);
+  }
+}
+
 // The straight line is a starting route: where it is faster than the graph
 // route (a current along it that the coarse grid cannot follow), the refined
 // route is no slower than it.

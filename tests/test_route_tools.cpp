@@ -106,9 +106,15 @@ Plans& plans() {
     Plans q;
     q.dir = std::make_unique<Scratch>("plans");
     q.lofoten = lofoten_mission(*q.dir);
-    q.paper_planner = std::make_unique<Planner>(auvplan::read_mission(paper_mission));
+    // Graph routes (refinement off here and in the CLI runs compared with
+    // them): the replanning tests rely on the grid's vertices staying put.
+    auvplan::Mission paper = auvplan::read_mission(paper_mission);
+    paper.search.refine = false;
+    q.paper_planner = std::make_unique<Planner>(paper);
     q.paper = q.paper_planner->plan();
-    q.lofoten_planner = std::make_unique<Planner>(auvplan::read_mission(q.lofoten));
+    auvplan::Mission lofoten = auvplan::read_mission(q.lofoten);
+    lofoten.search.refine = false;
+    q.lofoten_planner = std::make_unique<Planner>(lofoten);
     q.lofoten_result = q.lofoten_planner->plan();
     return q;
   }();
@@ -162,7 +168,7 @@ struct CliRoundTrip {
 CliRoundTrip plan_and_evaluate(const std::string& mission, const Scratch& dir) {
   CliRoundTrip out;
   const std::string route = dir.file("r.xml");
-  const auto plan = run_cli({"plan", mission, "-o", route, "--json", "-q"});
+  const auto plan = run_cli({"plan", "--refine", "off", mission, "-o", route, "--json", "-q"});
   EXPECT_EQ(plan.code, 0) << describe(plan);
   out.planned = parse_json(plan);
   const auto flown = run_cli({"evaluate", mission, route, "--json"});
@@ -378,7 +384,7 @@ TEST(Evaluate, FixedProfileFliesThatBandAndIsNeverFaster) {
 
   const Scratch dir("profile");
   const std::string route_file = dir.file("r.xml");
-  ASSERT_EQ(run_cli({"plan", paper_mission, "-o", route_file, "-q"}).code, 0);
+  ASSERT_EQ(run_cli({"plan", "--refine", "off", paper_mission, "-o", route_file, "-q"}).code, 0);
   const auto run = run_cli({"evaluate", paper_mission, route_file, "--profile", exact(band.climb_to) + ":" + exact(band.dive_to), "--json"});
   ASSERT_EQ(run.code, 0) << describe(run);
   const json j = parse_json(run);
@@ -424,7 +430,7 @@ TEST(Replan, FromAPointOfTheRouteAtItsTimeIsNeverSlowerThroughTheCli) {
   {
     const PlanResult& planned = plans().paper;
     const Leg& leg = planned.legs[planned.legs.size() / 2];
-    const auto run = run_cli({"plan", paper_mission, "--from", exact(leg.from.x) + "," + exact(leg.from.y), "--at",
+    const auto run = run_cli({"plan", "--refine", "off", paper_mission, "--from", exact(leg.from.x) + "," + exact(leg.from.y), "--at",
                               exact(leg.depart), "--json", "-q"});
     ASSERT_EQ(run.code, 0) << describe(run);
     const json j = parse_json(run);
@@ -442,7 +448,7 @@ TEST(Replan, FromAPointOfTheRouteAtItsTimeIsNeverSlowerThroughTheCli) {
     const Leg& leg = planned.legs[planned.legs.size() / 2];
     const GeoPoint g = frame.to_geo(leg.from);
     const std::string at = auvplan::format_iso8601_utc(m.geodetic->start_epoch + leg.depart, 6);
-    const auto run = run_cli({"plan", plans().lofoten, "--from", exact(g.lon) + "," + exact(g.lat), "--at", at, "--json", "-q"});
+    const auto run = run_cli({"plan", "--refine", "off", plans().lofoten, "--from", exact(g.lon) + "," + exact(g.lat), "--at", at, "--json", "-q"});
     ASSERT_EQ(run.code, 0) << describe(run);
     const json j = parse_json(run);
     EXPECT_NEAR(j.at("depart_time").get<double>(), leg.depart, 1e-6);
@@ -591,7 +597,7 @@ TEST(BadRoutes, WaypointOutsideTheRegionNamesItsLine) {
 TEST(ExportRoundTrip, GotoFilesEvaluateToThePlannedTimes) {
   const Scratch dir("export");
   const std::string result = dir.file("r.xml");
-  const auto plan = run_cli({"plan", plans().lofoten, "-o", result, "--export", "goto:" + dir.folder(), "--export",
+  const auto plan = run_cli({"plan", "--refine", "off", plans().lofoten, "-o", result, "--export", "goto:" + dir.folder(), "--export",
                              "kml:" + dir.file("r.kml"), "--json", "-q"});
   ASSERT_EQ(plan.code, 0) << describe(plan);
   const json planned = parse_json(plan);

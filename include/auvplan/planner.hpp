@@ -94,6 +94,10 @@ struct PlanRequest {
   EdgeCostExecutor* executor = nullptr;  // null: a serial executor of the planner's own
   SearchProgress* progress = nullptr;    // told how far the search has got
   std::optional<bool> refine;            // overrides the mission's <search refine>
+  /// More starting routes for the refinement (frame coordinates, each from the
+  /// plan's start to the goal; others are ignored): e.g. the rest of the route
+  /// being flown when replanning, so the new route is never slower than it.
+  std::vector<std::vector<Vec2>> routes;
 };
 
 class Planner {
@@ -120,8 +124,9 @@ class Planner {
   [[nodiscard]] std::shared_ptr<const Grid> make_grid(Vec2 start) const;
   /// Whether a free waypoint may be used: as a grid vertex may (region, lon/lat region, water).
   [[nodiscard]] bool admissible(Vec2 p) const;
-  [[nodiscard]] RoutePlan refine(RoutePlan graph_route, const Grid& grid, std::uint64_t nodes_expanded, double depart,
-                                 EdgeCostExecutor& executor, PlanStats& stats) const;
+  [[nodiscard]] RoutePlan refine(RoutePlan graph_route, std::span<const std::vector<Vec2>> routes, const Grid& grid,
+                                 std::uint64_t nodes_expanded, double depart, EdgeCostExecutor& executor,
+                                 PlanStats& stats) const;
 
   Mission mission_;
   std::shared_ptr<const CurrentField> field_;

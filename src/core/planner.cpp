@@ -194,7 +194,8 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   }
   const RoutePlan route =
       request.refine.value_or(mission_.search.refine)
-          ? refine(std::move(graph_route), *grid, found.stats.nodes_expanded, depart, *executor, result.stats)
+          ? refine(std::move(graph_route), request.routes, *grid, found.stats.nodes_expanded, depart, *executor,
+                   result.stats)
           : std::move(graph_route);
   result.graph_travel_time = found.status == SearchStatus::ok ? found.times.back() - depart : infeasible_time;
   if (route.feasible()) {
@@ -223,8 +224,9 @@ bool Planner::admissible(Vec2 p) const {
   return field_->is_water(p.x, p.y);
 }
 
-RoutePlan Planner::refine(RoutePlan graph_route, const Grid& grid, std::uint64_t nodes_expanded, double depart,
-                          EdgeCostExecutor& executor, PlanStats& stats) const {
+RoutePlan Planner::refine(RoutePlan graph_route, std::span<const std::vector<Vec2>> routes, const Grid& grid,
+                          std::uint64_t nodes_expanded, double depart, EdgeCostExecutor& executor,
+                          PlanStats& stats) const {
   const Vec2 start = grid.position(grid.start());
   const auto t_refine = std::chrono::steady_clock::now();
   const WaypointCheck check = [this](Vec2 p) { return admissible(p); };
@@ -236,6 +238,12 @@ RoutePlan Planner::refine(RoutePlan graph_route, const Grid& grid, std::uint64_t
   if (std::all_of(line.begin(), line.end(), check)) {
     starts.push_back(fly_route(line, depart, executor));
     line_evaluations = line.size() - 1;
+  }
+  for (const std::vector<Vec2>& route : routes) {
+    if (route.size() < 2 || !(route.front() == start) || !(route.back() == mission_.goal)) continue;
+    if (!std::all_of(route.begin(), route.end(), check)) continue;
+    starts.push_back(fly_route(route, depart, executor));
+    line_evaluations += route.size() - 1;
   }
   RefineSettings settings;
   // Legs down to a quarter of the grid spacing, or a 64th of the distance
