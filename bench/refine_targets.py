@@ -9,7 +9,7 @@ flies the straight line (evaluate --straight), and prints one row:
   (process wall time) off and on and their ratio.
 Cases: the paper's mission (reference 7.85945, the continuous optimum of a
 level-set solution), Zermelo's linear shear on the 4-sector grid of spacing
-0.03125 and 4x coarser (closed form), a strong jet crossed north to south,
+0.03125 and 4x coarser (closed form), a strong jet crossed south to north,
 and the two real-data examples.
 
 Usage: bench/refine_targets.py [path/to/auvplan]  (default build/ci/bin/auvplan)
@@ -56,7 +56,7 @@ def zermelo_xml(spacing):
 """
 
 
-# Across the paper's jet, north to south, with a jet twice as strong (B0 larger
+# Across the paper's jet, south to north, with a jet twice as strong (B0 larger
 # widens the meander): the straight line is a strong contender.
 STRONG_JET = """<mission name="strong-jet-crossing">
   <region xmin="0" xmax="6" ymin="-4" ymax="4"/>

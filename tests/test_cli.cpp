@@ -36,6 +36,52 @@ using auvplan::testing::TempDir;
 
 // ---------------------------------------------------------------- plan
 
+// --refine on (the default) and off: both times in the JSON, the refined legs
+// in the result XML, which evaluate flies to the same arrival bit for bit.
+TEST(CliPlan, RefineOnAndOff) {
+  const TempDir dir;
+  const CliRun on = run_cli({"plan", example, "--json", "-o", dir.file("on.xml")});
+  const CliRun off = run_cli({"plan", example, "--json", "--refine", "off"});
+  ASSERT_EQ(on.code, 0) << describe(on);
+  ASSERT_EQ(off.code, 0) << describe(off);
+  const nlohmann::json a = nlohmann::json::parse(on.out);
+  const nlohmann::json b = nlohmann::json::parse(off.out);
+  EXPECT_EQ(b.at("travel_time").get<double>(), 8.077024456467045);  // the graph route, as before refinement
+  EXPECT_EQ(b.at("graph_travel_time"), b.at("travel_time"));
+  EXPECT_EQ(b.at("stats").at("refine_evaluations"), 0);
+  EXPECT_EQ(b.at("stats").at("refine_seconds"), 0.0);
+  EXPECT_EQ(a.at("graph_travel_time"), b.at("travel_time"));
+  EXPECT_LT(a.at("travel_time").get<double>(), b.at("travel_time").get<double>());
+  EXPECT_GT(a.at("stats").at("refine_evaluations").get<int>(), 0);
+  EXPECT_EQ(a.at("stats").at("nodes_expanded"), b.at("stats").at("nodes_expanded"));
+
+  const auvplan::PlanResult written = auvplan::read_result_xml(dir.file("on.xml"));
+  EXPECT_EQ(written.graph_travel_time, b.at("travel_time").get<double>());
+  EXPECT_EQ(written.legs.size(), a.at("legs").size());
+  const CliRun flown = run_cli({"evaluate", example, dir.file("on.xml"), "--json"});
+  ASSERT_EQ(flown.code, 0) << describe(flown);
+  const nlohmann::json e = nlohmann::json::parse(flown.out);
+  EXPECT_EQ(e.at("arrival_time"), a.at("arrival_time"));
+  EXPECT_FALSE(e.contains("graph_travel_time"));
+
+  // The mission's <search refine="off"> and the option that wins over it.
+  std::string xml = read_text(example);
+  const std::string search = "<search algorithm=\"astar\"/>";
+  ASSERT_NE(xml.find(search), std::string::npos);
+  xml.replace(xml.find(search), search.size(), "<search algorithm=\"astar\" refine=\"off\"/>");
+  const std::string mission = dir.file("off.xml");
+  std::ofstream(mission) << xml;
+  const CliRun from_mission = run_cli({"plan", mission, "--json"});
+  ASSERT_EQ(from_mission.code, 0) << describe(from_mission);
+  EXPECT_EQ(nlohmann::json::parse(from_mission.out).at("travel_time"), b.at("travel_time"));
+  const CliRun forced = run_cli({"plan", mission, "--json", "--refine", "on"});
+  ASSERT_EQ(forced.code, 0) << describe(forced);
+  EXPECT_EQ(nlohmann::json::parse(forced.out).at("travel_time"), a.at("travel_time"));
+
+  const CliRun bad = run_cli({"plan", example, "--refine", "maybe"});
+  EXPECT_EQ(bad.code, 2) << describe(bad);
+}
+
 TEST(CliPlan, ExampleWritesTheResultAndPrintsJson) {
   const TempDir dir;
   const std::string out = dir.file("route.xml");
