@@ -165,6 +165,41 @@ TEST(RefinePaperMission, RefineOffIsTheGraphSearchBitForBit) {
   EXPECT_LT(planner.plan(on).travel_time, off.travel_time);
 }
 
+// More effort never gives a worse route: a larger budget only continues the
+// same sequence of accepted moves. And fly_route is the traverser's re-simulation.
+TEST(RefineRoute, MoreBudgetIsNeverWorseAndFlyRouteReSimulates) {
+  Mission m = paper_mission();
+  m.search.refine = false;
+  const Planner planner(m);
+  const PlanResult graph = planner.plan();
+  ASSERT_EQ(graph.status, SearchStatus::ok);
+  auto executor = make_local_executor(planner.traverser(), ExecutorConfig{});
+  const std::vector<Vec2> points = route_positions(graph);
+  const RoutePlan flown = fly_route(points, graph.depart_time, *executor);
+  ASSERT_TRUE(flown.feasible());
+  for (std::size_t i = 0; i < graph.legs.size(); ++i) {
+    EXPECT_EQ(flown.times[i + 1], graph.legs[i].arrive) << i;
+    EXPECT_EQ(flown.profiles[i], graph.legs[i].profile) << i;
+  }
+  const WaypointCheck inside = [&](Vec2 p) { return m.region.contains(p); };
+  RefineSettings settings;
+  settings.leg_length = 10.0 / 64.0;
+  double previous = flown.arrival();
+  for (std::uint64_t budget : {200u, 500u, 1000u, 2000u, 4000u}) {
+    settings.max_evaluations = budget;
+    RefineStats stats;
+    const RoutePlan refined = refine_route({&flown, 1}, inside, settings, *executor, &stats);
+    ASSERT_TRUE(refined.feasible());
+    EXPECT_LE(refined.arrival(), previous) << "budget " << budget;
+    previous = refined.arrival();
+    // Re-simulated leg by leg on its profiles, the route arrives when it says.
+    const std::vector<double> times = simulate_route(planner.traverser(), refined.points, refined.profiles,
+                                                     graph.depart_time);
+    EXPECT_EQ(times, refined.times) << "budget " << budget;
+  }
+  EXPECT_LT(previous, flown.arrival());
+}
+
 // Replanning from a waypoint of a refined route at its time, with the rest of
 // that route passed as a starting route: never slower than flying on.
 TEST(RefineReplan, WithTheRestOfTheRouteIsNeverSlower) {
