@@ -161,8 +161,9 @@ class Refiner {
   [[nodiscard]] bool budget_left() const { return coster_.evaluations < settings_.max_evaluations; }
   int sweeps = 0;
 
-  // Sweeps a route at its resolution until it stops gaining.
-  RoutePlan level(RoutePlan route) {
+  // Sweeps a route at its resolution until it stops gaining (at most
+  // `max_sweeps` sweeps).
+  RoutePlan level(RoutePlan route, int max_sweeps) {
     const std::size_t n = route.points.size() - 1;  // legs
     std::vector<double> steps(route.points.size(), 0.0);
     for (std::size_t k = 1; k < n; ++k) {
@@ -170,7 +171,7 @@ class Refiner {
                                       norm(route.points[k + 1] - route.points[k]));
       steps[k] = 0.25 * shorter;
     }
-    for (int s = 0; s < settings_.max_sweeps && n >= 2 && route.feasible() && budget_left(); ++s) {
+    for (int s = 0; s < max_sweeps && n >= 2 && route.feasible() && budget_left(); ++s) {
       ++sweeps;
       RoutePlan next = sweep(route, steps);
       if (next.feasible() && next.arrival() < route.arrival()) {
@@ -348,7 +349,7 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
     if (points.size() == starts[i].points.size()) continue;
     RoutePlan candidate = coster.fly(points, depart);
     if (!candidate.feasible()) continue;
-    candidate = refiner.level(std::move(candidate));
+    candidate = refiner.level(std::move(candidate), settings.max_sweeps);
     if (candidate.arrival() < route.arrival()) {
       route = std::move(candidate);
       st.start = static_cast<int>(i);
@@ -356,18 +357,20 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
   }
   // Finer and finer: split the legs, sweep again.
   ++st.levels;
-  route = refiner.level(std::move(route));
+  route = refiner.level(std::move(route), settings.max_sweeps);
   for (double leg = longest_leg(route.points); leg > settings.leg_length && refiner.budget_left();) {
     leg = std::max(0.5 * leg, settings.leg_length);
     const std::vector<Vec2> points = split_legs(route.points, leg, admissible);
     ++st.levels;
+    // The finest level sweeps until it converges (or the budget ends).
+    const int sweeps = leg <= settings.leg_length ? 4 * settings.max_sweeps : settings.max_sweeps;
     if (points.size() == route.points.size()) {
-      route = refiner.level(std::move(route));
+      route = refiner.level(std::move(route), sweeps);
       continue;
     }
     // Split legs may fly a hair slower (integration rounding): the finer
     // route is swept first and kept only if it then gains.
-    RoutePlan finer = refiner.level(coster.fly(points, depart));
+    RoutePlan finer = refiner.level(coster.fly(points, depart), sweeps);
     if (finer.arrival() < route.arrival()) route = std::move(finer);
   }
   st.evaluations = coster.evaluations;
