@@ -48,7 +48,7 @@ struct RefineSettings {
   double coarse_leg_length = 0.0;
   /// Smallest waypoint move tried (length units); 0: 1e-3 * leg_length.
   double min_step = 0.0;
-  /// Most forward sweeps per level.
+  /// Most forward sweeps per level (4 times as many at the finest).
   int max_sweeps = 8;
   /// Most edge evaluations (each costs every profile) of the whole refinement.
   std::uint64_t max_evaluations = 20000;
