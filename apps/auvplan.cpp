@@ -64,6 +64,7 @@ struct PlanOptions {
   int sectors = 0;                   // 0: the mission's sectors
   std::string scenario;  // <scenarios> missions: plan this scenario alone
   int max_labels = 0;    // <scenarios> missions: labels kept per node (0: exact)
+  std::string refine;  // "on" | "off"; empty: the mission's <search refine>
 };
 
 // Rejects --export requests the mission cannot satisfy, before anything runs
@@ -430,6 +431,7 @@ int run_plan(int argc, char** argv, const PlanOptions& o) {
   if (o.sectors > 0) mission.grid.sectors = o.sectors;
   if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
   if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
+  if (!o.refine.empty()) mission.search.refine = o.refine == "on";
   const ExecutorConfig config = executor_config(o);
   if (config.kind == ExecutorKind::mpi || config.kind == ExecutorKind::hybrid) {
 #ifdef AUVPLAN_HAVE_MPI
@@ -728,6 +730,10 @@ int main(int argc, char** argv) {
                        "Replan departing at this time: ISO 8601 UTC, a duration from the mission's time 0 (6h) or a "
                        "number in the mission's time unit; must lie in the forecast");
   plan_cmd->add_option("--current", plan.current, "Replan with these newer forecast files (netcdf missions)");
+  plan_cmd->add_option("--refine", plan.refine,
+                       "on: refine the graph route toward the continuous optimum (free waypoints) | off: the "
+                       "graph route (default: the mission's <search refine>, on)")
+      ->check(CLI::IsMember({"on", "off"}));
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "No progress display on stderr");
   plan_cmd->add_flag("--progress", plan.progress, "Progress lines on stderr even when it is not a terminal");
   plan_cmd->add_option("--spacing", plan.spacing, "Override the mission's grid spacing (length units; m for geodetic)")

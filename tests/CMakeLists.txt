@@ -24,6 +24,7 @@ set(AUVPLAN_TEST_SOURCES
   test_times.cpp
   test_diagnose.cpp
   test_scenarios.cpp
+  test_refine.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)

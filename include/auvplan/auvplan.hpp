@@ -16,6 +16,7 @@
 #include "auvplan/safe_io.hpp"
 #include "auvplan/progress.hpp"
 #include "auvplan/scenarios.hpp"
+#include "auvplan/refine.hpp"
 #include "auvplan/search.hpp"
 #include "auvplan/times.hpp"
 #include "auvplan/traverse.hpp"

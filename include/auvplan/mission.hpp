@@ -55,6 +55,8 @@ struct IntegrationConfig {
 
 struct SearchConfig {
   SearchAlgorithm algorithm = SearchAlgorithm::astar;
+  /// Refine the graph route toward the continuous optimum (auvplan/refine.hpp).
+  bool refine = true;
 };
 
 /// How a route is scored over several forecast scenarios (include/auvplan/scenarios.hpp).

@@ -9,6 +9,7 @@
 
 #include "auvplan/mission.hpp"
 #include "auvplan/parallel.hpp"
+#include "auvplan/refine.hpp"
 #include "auvplan/search.hpp"
 #include "auvplan/traverse.hpp"
 
@@ -43,6 +44,8 @@ struct PlanStats {
   std::string level = "expansion";
   int workers = 1;
   double search_seconds = 0.0;  // wall time of the search alone (s)
+  double refine_seconds = 0.0;  // wall time of the refinement (s); 0 when it is off
+  std::uint64_t refine_evaluations = 0;  // edges costed by the refinement (each with every profile)
   double total_seconds = 0.0;   // wall time of the whole plan call, set-up included (s)
 };
 
@@ -93,6 +96,9 @@ struct PlanResult {
   double depart_time = 0.0;    // time units
   double arrival_time = 0.0;   // time units; infinity when there is no route
   double travel_time = 0.0;    // arrival_time - depart_time
+  /// The graph search's travel time (time units), before refinement;
+  /// infinity when the graph has no route. Equal to travel_time when unrefined.
+  double graph_travel_time = 0.0;
   double distance = 0.0;       // sum of leg lengths (length units)
   std::vector<Leg> legs;
   std::vector<DiveProfile> profiles;
@@ -128,6 +134,11 @@ struct PlanRequest {
   EdgeCostExecutor* executor = nullptr;  // null: a serial executor of the planner's own
   SearchProgress* progress = nullptr;    // told how far the search has got
   bool explain = true;                   // no route: find the reason (diagnose.hpp; a second search)
+  std::optional<bool> refine;            // overrides the mission's <search refine>
+  /// More starting routes for the refinement (frame coordinates, each from the
+  /// plan's start to the goal; others are ignored): e.g. the rest of the route
+  /// being flown when replanning, so the new route is never slower than it.
+  std::vector<std::vector<Vec2>> routes;
 };
 
 class Planner {
@@ -152,6 +163,11 @@ class Planner {
 
  private:
   [[nodiscard]] std::shared_ptr<const Grid> make_grid(Vec2 start) const;
+  /// Whether a free waypoint may be used: as a grid vertex may (region, lon/lat region, water).
+  [[nodiscard]] bool admissible(Vec2 p) const;
+  [[nodiscard]] RoutePlan refine(RoutePlan graph_route, std::span<const std::vector<Vec2>> routes, const Grid& grid,
+                                 std::uint64_t nodes_expanded, double depart, EdgeCostExecutor& executor,
+                                 PlanStats& stats) const;
 
   Mission mission_;
   std::shared_ptr<const CurrentField> field_;
