@@ -59,6 +59,8 @@ struct StraightLineTime {
   double travel_time = 0.0;    // time units; infinity when the line cannot be flown
   std::string reason;          // infeasible: a code of diagnose.hpp
   std::string reason_message;
+};
+
 /// One scenario's times of a route planned or flown over several scenarios.
 struct ScenarioTimes {
   std::string name;
