@@ -303,6 +303,7 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
   if (r.status != SearchStatus::ok) {
     j["reason"] = r.reason.empty() ? nlohmann::json() : nlohmann::json(r.reason);
     j["reason_message"] = r.reason_message.empty() ? nlohmann::json() : nlohmann::json(r.reason_message);
+  }
   if (r.scenarios) {
     const ScenarioSummary& sc = *r.scenarios;
     j["objective"] = {{"kind", sc.objective}, {"value", finite_or_null(sc.value)}};
