@@ -83,7 +83,7 @@ def main() -> int:
         singles = []
         for i, s in enumerate(robust["scenarios"]):
             own_xml = out(f"k3-own-{i + 1}.xml")
-            run([a.auvplan, "plan", k3, "-q", "--scenario", s["name"], "-o", own_xml])
+            run([a.auvplan, "plan", k3, "-q", "--scenario", s["name"], "--refine", "off", "-o", own_xml])
             c, t = run([a.auvplan, "evaluate", k3, own_xml, "--json"], ok=(0, 3))
             j = json.loads(t)
             singles.append({"scenario": s["name"], "worst_arrival": j["objective"]["value"],
@@ -115,7 +115,7 @@ def main() -> int:
     for label, base, cap in missions:
         k10 = out(f"ten-jets-{label}.xml")
         ten_jets(k10, base)
-        _, t = run([a.auvplan, "plan", base, "-q", "--json"])
+        _, t = run([a.auvplan, "plan", base, "-q", "--json", "--refine", "off"])
         single = json.loads(t)
         label = f"{label}-exact" if cap == 0 else f"{label}-cap{cap}"
         c, t = run([a.auvplan, "plan", k10, "-q", "--json", "-o", out(f"k10-{label}.xml"), "--max-labels", str(cap)],

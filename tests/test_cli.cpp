@@ -609,13 +609,19 @@ TEST(CliStraightLine, AFasterStraightLineIsFlagged) {
   std::ofstream(mission) << R"(<mission name="zigzag">
   <region xmin="0" xmax="10" ymin="-1" ymax="4"/><start x="0" y="0"/><goal x="10" y="3"/>
   <grid sectors="1" spacing="1"/><vehicle speed="1"/><current model="uniform"/></mission>)";
-  const nlohmann::json j = json_of(run_cli({"plan", mission, "--json"}));
+  // The graph route alone (the refinement would take the straight line).
+  const nlohmann::json j = json_of(run_cli({"plan", mission, "--json", "--refine", "off"}));
   EXPECT_NEAR(j.at("travel_time").get<double>(), 7.0 + 3.0 * std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(j.at("straight_travel_time").get<double>(), std::sqrt(109.0), 1e-9);
-  const CliRun text = run_cli({"plan", mission});
+  const CliRun text = run_cli({"plan", mission, "--refine", "off"});
   ASSERT_EQ(text.code, 0) << describe(text);
   EXPECT_TRUE(contains(text.out, "faster than the route by 0.80")) << text.out;
   EXPECT_TRUE(contains(text.out, "--spacing and --sectors")) << text.out;
+  // Refined, the route is never slower than the feasible straight line, and no warning.
+  const nlohmann::json refined = json_of(run_cli({"plan", mission, "--json"}));
+  EXPECT_LE(refined.at("travel_time").get<double>(), std::sqrt(109.0) * (1.0 + 1e-12));
+  const CliRun refined_text = run_cli({"plan", mission});
+  EXPECT_FALSE(contains(refined_text.out, "faster than the route")) << refined_text.out;
 }
 
 TEST(CliGrid, SpacingAndSectorsOverrideTheMission) {

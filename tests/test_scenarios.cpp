@@ -200,6 +200,11 @@ std::vector<double> refly(const RandomCase& c, const RobustSearchOutcome& o, std
   return at;
 }
 
+Mission without_refinement(Mission m) {
+  m.search.refine = false;
+  return m;
+}
+
 TEST(RobustSearch, EqualsBruteForceOverAllSimplePathsForBothObjectives) {
   const std::uint64_t seed = test_seed();
   SCOPED_TRACE("AUVPLAN_TEST_SEED=" + std::to_string(seed));
@@ -300,7 +305,8 @@ void expect_same_route(const PlanResult& plain, const PlanResult& robust, bool o
 }
 
 TEST(ScenarioPlanner, OneScenarioIsThePlainPlannerBitForBit) {
-  const Mission mission = read_mission(source_path("tests/data/paper-coarse.xml"));
+  // The robust search is a graph search: compare with the graph route (no refinement).
+  const Mission mission = without_refinement(read_mission(source_path("tests/data/paper-coarse.xml")));
   const PlanResult plain = Planner(mission).plan();
   for (const ScenarioObjective objective : {ScenarioObjective::worst, ScenarioObjective::expected}) {
     for (const SearchAlgorithm algorithm : {SearchAlgorithm::astar, SearchAlgorithm::dijkstra}) {
@@ -316,7 +322,8 @@ TEST(ScenarioPlanner, OneScenarioIsThePlainPlannerBitForBit) {
 }
 
 TEST(ScenarioPlanner, IdenticalScenariosAreThePlainPlannerBitForBit) {
-  const Mission mission = read_mission(source_path("tests/data/paper-coarse.xml"));
+  // The robust search is a graph search: compare with the graph route (no refinement).
+  const Mission mission = without_refinement(read_mission(source_path("tests/data/paper-coarse.xml")));
   const PlanResult plain = Planner(mission).plan();
   // Worst of three; the expected objective with two weights of 1/2 (exact in binary).
   expect_same_route(plain, ScenarioPlanner(with_scenarios(mission, {mission.current, mission.current, mission.current},
@@ -542,7 +549,7 @@ TEST(ScenarioCli, PlanPrintsObjectiveAndScenariosAndEvaluateReproducesThem) {
   EXPECT_TRUE(contains(text.out, "scenario theta-0")) << text.out;
 
   // A scenario's own optimum, then flown in all three: no better in the worst case.
-  const CliRun own = run_cli({"plan", mission, "--scenario", "paper", "-o", dir.file("paper.xml")});
+  const CliRun own = run_cli({"plan", mission, "--scenario", "paper", "--refine", "off", "-o", dir.file("paper.xml")});
   ASSERT_EQ(own.code, 0) << describe(own);
   const CliRun flown = run_cli({"evaluate", mission, dir.file("paper.xml"), "--json"});
   ASSERT_TRUE(flown.code == 0 || flown.code == 3) << describe(flown);

@@ -80,7 +80,7 @@ def main() -> int:
     own = {}
     for i, name in enumerate(scenarios):
         path = out(f"own-{i + 1}.xml")
-        c, t = run([a.auvplan, "plan", a.mission, "-q", "--scenario", name, "-o", path, "--json"], ok=(0, 3))
+        c, t = run([a.auvplan, "plan", a.mission, "-q", "--scenario", name, "--refine", "off", "-o", path, "--json"], ok=(0, 3))
         open(out(f"own-{i + 1}.json"), "w").write(t)
         if c == 0:
             own[name] = json.loads(t)["travel_time"]

@@ -65,7 +65,11 @@ ScenarioPlanner::ScenarioPlanner(Mission mission) : mission_(std::move(mission))
   if (!mission_.scenarios) throw InputError(mission_.source + ": the mission has no <scenarios>");
   const std::vector<Scenario>& scenarios = mission_.scenarios->scenarios;
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
-    planners_.push_back(std::make_unique<Planner>(scenario_mission(mission_, k)));
+    // The robust search works on the graph: its incumbent and its per-scenario
+    // checks are graph routes too (a refined one could undercut every graph route).
+    Mission single = scenario_mission(mission_, k);
+    single.search.refine = false;
+    planners_.push_back(std::make_unique<Planner>(std::move(single)));
     weights_.push_back(scenarios[k].weight);
     const std::vector<DiveProfile>& mine = planners_.back()->profiles();
     const std::vector<DiveProfile>& first = planners_.front()->profiles();
