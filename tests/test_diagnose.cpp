@@ -1,7 +1,9 @@
 // Why there is no route (diagnose.hpp), the straight line beside a route,
 // search progress estimates (progress.hpp) and forecast paths (OPeNDAP URLs).
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -190,6 +192,54 @@ TEST(Progress, ReporterWritesLinesWhenNotATerminal) {
   std::fseek(out, 0, SEEK_END);
   EXPECT_EQ(std::ftell(out), 0L);
   std::fclose(out);
+}
+
+TEST(Progress, RefineLineShowsTheEdgesOfTheBudgetAndTheBestArrival) {
+  EXPECT_EQ(refine_progress_line(1200, 4352, 7.91, 0.4),
+            "refining: 1200 of at most 4352 edges (27 %), best arrival 7.91, 0.4 s");
+  EXPECT_EQ(refine_progress_line(5000, 4352, 7.5, 2.0),
+            "refining: 5000 of at most 4352 edges (100 %), best arrival 7.5, 2.0 s");
+}
+
+// Records what the planner tells a progress display.
+class RecordingProgress final : public SearchProgress {
+ public:
+  void on_progress(std::uint64_t expanded, std::uint64_t /*nodes*/) override { searched = std::max(searched, expanded); }
+  void on_refine(std::uint64_t evaluations, std::uint64_t budget, double best_arrival) override {
+    refine.push_back({evaluations, budget, best_arrival});
+  }
+  struct Refine {
+    std::uint64_t evaluations, budget;
+    double best;
+  };
+  std::uint64_t searched = 0;
+  std::vector<Refine> refine;
+};
+
+TEST(Progress, RefinementReportsEverySweepAndEndsAtTheRoutesArrival) {
+  const Planner planner(read_mission(source_path("tests/data/paper-coarse.xml")));
+  RecordingProgress progress;
+  PlanRequest request;
+  request.progress = &progress;
+  request.refine = true;
+  const PlanResult result = planner.plan(request);
+  ASSERT_EQ(result.status, SearchStatus::ok);
+  EXPECT_GT(progress.searched, 0u);
+  ASSERT_FALSE(progress.refine.empty());
+  for (std::size_t i = 1; i < progress.refine.size(); ++i) {
+    EXPECT_GE(progress.refine[i].evaluations, progress.refine[i - 1].evaluations);
+    EXPECT_LE(progress.refine[i].best, progress.refine[i - 1].best);
+    EXPECT_EQ(progress.refine[i].budget, progress.refine[0].budget);
+  }
+  EXPECT_EQ(progress.refine.back().best, result.arrival_time);
+  EXPECT_LE(result.travel_time, result.graph_travel_time);
+
+  // Without refinement nothing is reported after the search.
+  RecordingProgress plain;
+  request.progress = &plain;
+  request.refine = false;
+  (void)planner.plan(request);
+  EXPECT_TRUE(plain.refine.empty());
 }
 
 TEST(ForecastPaths, UrlsPassThroughAndLocalPathsResolve) {

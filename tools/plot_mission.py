@@ -198,7 +198,7 @@ def read_result(path: str, allow_infeasible: bool = False) -> Result:
         x0, y0 = float(leg.get("from_x")), float(leg.get("from_y"))
         x1, y1 = float(leg.get("to_x")), float(leg.get("to_y"))
         item = Leg(x0, y0, x1, y1,
-                   float(leg.get("depart")), float(leg.get("arrive")),
+                   float(leg.get("depart", "inf")), float(leg.get("arrive", "inf")),  # absent where it cannot be flown
                    int(leg.get("profile", "-1")),
                    float(leg.get("climb_to")), float(leg.get("dive_to")),
                    float(leg.get("length", math.hypot(x1 - x0, y1 - y0))),

@@ -169,7 +169,7 @@ class Planner {
   [[nodiscard]] bool admissible(Vec2 p) const;
   [[nodiscard]] RoutePlan refine(RoutePlan graph_route, std::span<const std::vector<Vec2>> routes, const Grid& grid,
                                  std::uint64_t nodes_expanded, double depart, EdgeCostExecutor& executor,
-                                 PlanStats& stats) const;
+                                 PlanStats& stats, SearchProgress* progress) const;
 
   Mission mission_;
   std::shared_ptr<const CurrentField> field_;

@@ -26,7 +26,12 @@ namespace auvplan {
 /// estimate: "6100 nodes settled (estimate 5200 passed), 4.0 s".
 [[nodiscard]] std::string progress_line(std::uint64_t settled, std::uint64_t estimate, double elapsed_s);
 
-/// Writes progress_line to a stream, at most every 200 ms (every second when
+/// "refining: 1200 of at most 4352 edges (27 %), best arrival 7.91, 0.4 s":
+/// the route refinement after the search (its budget bounds the work).
+[[nodiscard]] std::string refine_progress_line(std::uint64_t evaluations, std::uint64_t budget, double best_arrival,
+                                               double elapsed_s);
+
+/// Writes progress_line (and, after the search, refine_progress_line) to a stream, at most every 200 ms (every second when
 /// not a terminal, one line each) and only once a search has run a second.
 class ProgressReporter final : public SearchProgress {
  public:
@@ -38,14 +43,19 @@ class ProgressReporter final : public SearchProgress {
   /// such as "departure 3 of 12".
   void next_search(std::string label);
   void on_progress(std::uint64_t expanded, std::uint64_t nodes) override;
+  void on_refine(std::uint64_t evaluations, std::uint64_t budget, double best_arrival) override;
 
  private:
+  // Writes a line under the rate limit (none in a run's first second).
+  void show(const std::string& text);
+
   std::FILE* out_;
   bool terminal_;
   std::uint64_t estimate_;
   std::string label_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point search_start_ = start_;
+  std::optional<std::chrono::steady_clock::time_point> refine_start_;  // the current search's refinement
   std::chrono::steady_clock::time_point last_{};
   bool shown_ = false;
 };

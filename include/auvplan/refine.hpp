@@ -26,6 +26,7 @@
 
 #include "auvplan/geometry.hpp"
 #include "auvplan/parallel.hpp"
+#include "auvplan/search.hpp"
 
 namespace auvplan {
 
@@ -73,9 +74,10 @@ using WaypointCheck = std::function<bool(Vec2)>;
 
 /// Refines the best of `starts` (each a feasible or infeasible RoutePlan with
 /// the same start, goal and departure). Returns a route no slower than any of
-/// them; when none is feasible, the first one unchanged.
+/// them; when none is feasible, the first one unchanged. `progress`, when
+/// given, is told after every sweep (SearchProgress::on_refine).
 [[nodiscard]] RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& admissible,
                                      const RefineSettings& settings, EdgeCostExecutor& executor,
-                                     RefineStats* stats = nullptr);
+                                     RefineStats* stats = nullptr, SearchProgress* progress = nullptr);
 
 }  // namespace auvplan

@@ -79,6 +79,14 @@ class SearchProgress {
   /// `expanded` of at most `nodes` nodes expanded so far; called every few
   /// expansions and once at the end. Must be cheap.
   virtual void on_progress(std::uint64_t expanded, std::uint64_t nodes) = 0;
+  /// After the search, the route refinement (refine.hpp): `evaluations` edges
+  /// costed of at most `budget`, and the best arrival so far (time units).
+  /// Called after every refinement sweep; by default nothing.
+  virtual void on_refine(std::uint64_t evaluations, std::uint64_t budget, double best_arrival) {
+    (void)evaluations;
+    (void)budget;
+    (void)best_arrival;
+  }
 };
 
 struct SearchStats {

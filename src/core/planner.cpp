@@ -199,7 +199,7 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   const RoutePlan route =
       request.refine.value_or(mission_.search.refine)
           ? refine(std::move(graph_route), request.routes, *grid, found.stats.nodes_expanded, depart, *executor,
-                   result.stats)
+                   result.stats, request.progress)
           : std::move(graph_route);
   result.graph_travel_time = found.status == SearchStatus::ok ? found.times.back() - depart : infeasible_time;
   if (route.feasible()) {
@@ -231,7 +231,7 @@ bool Planner::admissible(Vec2 p) const {
 
 RoutePlan Planner::refine(RoutePlan graph_route, std::span<const std::vector<Vec2>> routes, const Grid& grid,
                           std::uint64_t nodes_expanded, double depart, EdgeCostExecutor& executor,
-                          PlanStats& stats) const {
+                          PlanStats& stats, SearchProgress* progress) const {
   const Vec2 start = grid.position(grid.start());
   const auto t_refine = std::chrono::steady_clock::now();
   const WaypointCheck check = [this](Vec2 p) { return admissible(p); };
@@ -259,7 +259,7 @@ RoutePlan Planner::refine(RoutePlan graph_route, std::span<const std::vector<Vec
   settings.leg_length = std::max(0.25 * mission_.grid.spacing, norm(mission_.goal - start) / 64.0);
   settings.max_evaluations = std::max<std::uint64_t>(40000 / traverser_->profile_count(), nodes_expanded * grid.max_out_degree());
   RefineStats refine_stats;
-  RoutePlan refined = refine_route(starts, check, settings, executor, &refine_stats);
+  RoutePlan refined = refine_route(starts, check, settings, executor, &refine_stats, progress);
   stats.refine_evaluations = refine_stats.evaluations + line_evaluations;
   stats.refine_seconds = seconds_since(t_refine);
   return refined;

@@ -46,6 +46,18 @@ std::string progress_line(std::uint64_t settled, std::uint64_t estimate, double 
   return text;
 }
 
+std::string refine_progress_line(std::uint64_t evaluations, std::uint64_t budget, double best_arrival,
+                                 double elapsed_s) {
+  char text[160];
+  const double fraction =
+      static_cast<double>(evaluations) / static_cast<double>(std::max<std::uint64_t>(budget, 1));
+  const int percent = static_cast<int>(std::min(100.0, std::floor(100.0 * fraction)));
+  std::snprintf(text, sizeof text, "refining: %llu of at most %llu edges (%d %%), best arrival %.6g, %.1f s",
+                static_cast<unsigned long long>(evaluations), static_cast<unsigned long long>(budget), percent,
+                best_arrival, elapsed_s);
+  return text;
+}
+
 ProgressReporter::ProgressReporter(std::FILE* out, bool terminal, std::uint64_t estimate)
     : out_(out), terminal_(terminal), estimate_(estimate) {}
 
@@ -56,17 +68,28 @@ ProgressReporter::~ProgressReporter() {
 void ProgressReporter::next_search(std::string label) {
   label_ = std::move(label);
   search_start_ = std::chrono::steady_clock::now();
+  refine_start_.reset();
 }
 
 void ProgressReporter::on_progress(std::uint64_t expanded, std::uint64_t /*nodes*/) {
+  const auto now = std::chrono::steady_clock::now();
+  show(progress_line(expanded, estimate_, std::chrono::duration<double>(now - search_start_).count()));
+}
+
+void ProgressReporter::on_refine(std::uint64_t evaluations, std::uint64_t budget, double best_arrival) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!refine_start_) refine_start_ = now;
+  show(refine_progress_line(evaluations, budget, best_arrival,
+                            std::chrono::duration<double>(now - *refine_start_).count()));
+}
+
+void ProgressReporter::show(const std::string& text) {
   const auto now = std::chrono::steady_clock::now();
   const double total = std::chrono::duration<double>(now - start_).count();
   const auto interval = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(1000);
   if (total < 1.0 || now - last_ < interval) return;
   last_ = now;
-  const double elapsed = std::chrono::duration<double>(now - search_start_).count();
-  const std::string line =
-      "auvplan: " + (label_.empty() ? std::string() : label_ + ": ") + progress_line(expanded, estimate_, elapsed);
+  const std::string line = "auvplan: " + (label_.empty() ? std::string() : label_ + ": ") + text;
   if (terminal_) {
     std::fprintf(out_, "\r%s   ", line.c_str());
   } else {

@@ -153,8 +153,8 @@ std::vector<Vec2> split_legs(std::span<const Vec2> points, double leg, const Way
 
 class Refiner {
  public:
-  Refiner(const WaypointCheck& admissible, const RefineSettings& settings, Coster& coster)
-      : admissible_(admissible), settings_(settings), coster_(coster) {
+  Refiner(const WaypointCheck& admissible, const RefineSettings& settings, Coster& coster, SearchProgress* progress)
+      : admissible_(admissible), settings_(settings), coster_(coster), progress_(progress) {
     min_step_ = settings.min_step > 0.0 ? settings.min_step : 1e-3 * settings.leg_length;
   }
 
@@ -174,7 +174,11 @@ class Refiner {
     for (int s = 0; s < max_sweeps && n >= 2 && route.feasible() && budget_left(); ++s) {
       ++sweeps;
       RoutePlan next = sweep(route, steps);
-      if (next.feasible() && next.arrival() < route.arrival()) {
+      const bool gained = next.feasible() && next.arrival() < route.arrival();
+      // The best of every route swept so far: what the refinement returns.
+      best_ = std::min(best_, gained ? next.arrival() : route.arrival());
+      if (progress_) progress_->on_refine(coster_.evaluations, settings_.max_evaluations, best_);
+      if (gained) {
         const double gain = (route.arrival() - next.arrival()) / (route.arrival() - route.times.front());
         route = std::move(next);
         if (gain < settings_.min_gain) break;
@@ -310,6 +314,8 @@ class Refiner {
   const WaypointCheck& admissible_;
   const RefineSettings& settings_;
   Coster& coster_;
+  SearchProgress* progress_;
+  double best_ = infeasible_time;
   double min_step_ = 0.0;
 };
 
@@ -321,7 +327,8 @@ RoutePlan fly_route(std::span<const Vec2> points, double depart, EdgeCostExecuto
 }
 
 RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& admissible,
-                       const RefineSettings& settings, EdgeCostExecutor& executor, RefineStats* stats) {
+                       const RefineSettings& settings, EdgeCostExecutor& executor, RefineStats* stats,
+                       SearchProgress* progress) {
   if (starts.empty()) throw Error(ErrorCode::internal, "refine_route: no starting route");
   if (!(settings.leg_length > 0.0)) throw Error(ErrorCode::internal, "refine_route: leg_length must be > 0");
   RefineStats local;
@@ -340,7 +347,7 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
   RoutePlan route = starts[static_cast<std::size_t>(best)];
 
   Coster coster(executor);
-  Refiner refiner(admissible, settings, coster);
+  Refiner refiner(admissible, settings, coster, progress);
   const double coarse = settings.coarse_leg_length > 0.0 ? settings.coarse_leg_length : 8.0 * settings.leg_length;
   const double depart = route.times.front();
   for (std::size_t i = 0; i < starts.size(); ++i) {
