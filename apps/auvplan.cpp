@@ -181,7 +181,7 @@ PlanResult plan_with(const Planner& planner, const PlanOptions& o, const Executo
   const std::vector<double> departures = departure_times(window);
   PlanResult best;
   if (config.level == ParallelLevel::missions) {
-    candidates = sweep(departures, best);
+    candidates = sweep(departures, best, progress.get());
   } else {
     for (std::size_t i = 0; i < departures.size(); ++i) {
       const double t = departures[i];
@@ -320,9 +320,11 @@ int run_plan_local(const Planner& planner, const PlanOptions& o, const ExecutorC
   std::vector<DepartureCandidate> candidates;
   PlanResult result = plan_with(
       planner, o, config, executor.get(),
-      [&](const std::vector<double>& departures, PlanResult& best) {
+      [&](const std::vector<double>& departures, PlanResult& best, SearchProgress* progress) {
         const int workers = config.kind == ExecutorKind::threads ? config.workers : 1;
-        return sweep_departures_threads(planner, base_request(planner, o), departures, workers, best);
+        PlanRequest base = base_request(planner, o);
+        base.progress = progress;
+        return sweep_departures_threads(planner, base, departures, workers, best);
       },
       candidates);
   return report_plan(planner, o, result, config, candidates, process_cpu_seconds());
@@ -342,9 +344,9 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
     std::vector<DepartureCandidate> candidates;
     PlanResult result = plan_with(
         planner, o, config, executor.get(),
-        [&](const std::vector<double>& departures, PlanResult& best) {
+        [&](const std::vector<double>& departures, PlanResult& best, SearchProgress* progress) {
           PlanRequest request = base_request(planner, o);
-          auto found = executor->sweep_departures(departures, request.start);
+          auto found = executor->sweep_departures(departures, request.start, progress);
           const int index = best_departure(found);
           if (index >= 0) {
             request.depart_time = found[static_cast<std::size_t>(index)].depart;

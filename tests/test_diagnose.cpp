@@ -242,6 +242,38 @@ TEST(Progress, RefinementReportsEverySweepAndEndsAtTheRoutesArrival) {
   EXPECT_TRUE(plain.refine.empty());
 }
 
+TEST(Progress, DeparturesLineShowsTheShareDoneAndTheTimeLeft) {
+  EXPECT_EQ(departures_progress_line(3, 12, 4.0), "departures: 3 of 12 planned (25 %), 4.0 s, about 12 s left");
+  EXPECT_EQ(departures_progress_line(12, 12, 16.0), "departures: 12 of 12 planned (100 %), 16.0 s");
+}
+
+// Counts the departures a sweep reports, from any thread (the sweep serialises the calls).
+class DepartureCounter final : public SearchProgress {
+ public:
+  void on_progress(std::uint64_t /*expanded*/, std::uint64_t /*nodes*/) override { ++searches; }
+  void on_departures(std::size_t done, std::size_t total) override { reports.emplace_back(done, total); }
+  std::uint64_t searches = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> reports;
+};
+
+TEST(Progress, ThreadSweepReportsEachDepartureOnceInOrder) {
+  const Planner planner(read_mission(source_path("tests/data/paper-coarse.xml")));
+  DepartureCounter counter;
+  PlanRequest base;
+  base.progress = &counter;
+  base.refine = false;
+  const std::vector<double> departures{0.0, 0.5, 1.0, 1.5, 2.0};
+  PlanResult best;
+  const std::vector<DepartureCandidate> candidates = sweep_departures_threads(planner, base, departures, 2, best);
+  ASSERT_EQ(candidates.size(), departures.size());
+  ASSERT_EQ(counter.reports.size(), departures.size());
+  for (std::size_t i = 0; i < counter.reports.size(); ++i) {
+    EXPECT_EQ(counter.reports[i].first, i + 1);
+    EXPECT_EQ(counter.reports[i].second, departures.size());
+  }
+  EXPECT_EQ(counter.searches, 0u);  // the searches themselves run without a display
+}
+
 TEST(ForecastPaths, UrlsPassThroughAndLocalPathsResolve) {
   using auvplan::field::is_remote_forecast;
   using auvplan::field::resolve_forecast_path;

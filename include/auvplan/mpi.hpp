@@ -44,9 +44,11 @@ class MpiSession {
 class MpiExecutor : public EdgeCostExecutor {
  public:
   /// The missions level: one serial search per departure on the workers,
-  /// from `start` (frame coordinates) when given, else the mission's start.
+  /// from `start` (frame coordinates) when given, else the mission's start;
+  /// `progress` is told of each finished departure (on_departures).
   [[nodiscard]] virtual std::vector<DepartureCandidate> sweep_departures(std::span<const double> departures,
-                                                                         std::optional<Vec2> start = {}) = 0;
+                                                                         std::optional<Vec2> start = {},
+                                                                         SearchProgress* progress = nullptr) = 0;
   /// Stops the workers and collects their CPU time. Idempotent; the destructor calls it.
   virtual void shutdown() = 0;
   /// CPU seconds of all worker ranks, known after shutdown().

@@ -200,7 +200,8 @@ struct DepartureCandidate {
 
 /// The missions level on shared memory: one serial search per departure, on
 /// `workers` threads. Returns the candidates and, in `best`, the best plan.
-/// `base` supplies everything but the departure time (e.g. a replanning start).
+/// `base` supplies everything but the departure time (e.g. a replanning start);
+/// its `progress`, when set, is told of each finished departure (on_departures).
 [[nodiscard]] std::vector<DepartureCandidate> sweep_departures_threads(const Planner& planner, const PlanRequest& base,
                                                                        std::span<const double> departures,
                                                                        int workers, PlanResult& best);

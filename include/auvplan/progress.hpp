@@ -31,6 +31,10 @@ namespace auvplan {
 [[nodiscard]] std::string refine_progress_line(std::uint64_t evaluations, std::uint64_t budget, double best_arrival,
                                                double elapsed_s);
 
+/// "departures: 3 of 12 planned (25 %), 4.0 s, about 12 s left": a sweep whose
+/// searches run at once (the missions level).
+[[nodiscard]] std::string departures_progress_line(std::size_t done, std::size_t total, double elapsed_s);
+
 /// Writes progress_line (and, after the search, refine_progress_line) to a stream, at most every 200 ms (every second when
 /// not a terminal, one line each) and only once a search has run a second.
 class ProgressReporter final : public SearchProgress {
@@ -44,6 +48,7 @@ class ProgressReporter final : public SearchProgress {
   void next_search(std::string label);
   void on_progress(std::uint64_t expanded, std::uint64_t nodes) override;
   void on_refine(std::uint64_t evaluations, std::uint64_t budget, double best_arrival) override;
+  void on_departures(std::size_t done, std::size_t total) override;
 
  private:
   // Writes a line under the rate limit (none in a run's first second).

@@ -87,6 +87,12 @@ class SearchProgress {
     (void)budget;
     (void)best_arrival;
   }
+  /// A departure sweep whose searches run at once (the missions level): `done`
+  /// of `total` departures planned. Calls never overlap. By default nothing.
+  virtual void on_departures(std::size_t done, std::size_t total) {
+    (void)done;
+    (void)total;
+  }
 };
 
 struct SearchStats {

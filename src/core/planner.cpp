@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include <mutex>
+
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -390,6 +392,8 @@ std::vector<DepartureCandidate> sweep_departures_threads(const Planner& planner,
                                                          std::span<const double> departures, int workers,
                                                          PlanResult& best) {
   std::vector<PlanResult> results(departures.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
   tbb::task_arena arena(std::max(1, workers));
   AUVPLAN_TSAN_BEGIN_ROUND();
   arena.execute([&] {
@@ -404,6 +408,10 @@ std::vector<DepartureCandidate> sweep_departures_threads(const Planner& planner,
             request.progress = nullptr;
             request.explain = false;  // the caller explains a sweep without any route
             results[i] = planner.plan(request);
+            if (base.progress) {
+              const std::lock_guard<std::mutex> lock(progress_mutex);
+              base.progress->on_departures(++done, departures.size());
+            }
           }
           AUVPLAN_TSAN_END_TASK();
         },

@@ -142,8 +142,8 @@ class MpiMaster final : public MpiExecutor {
   const ExecutorConfig& config() const override { return config_; }
   double worker_cpu_seconds() const override { return worker_cpu_; }
 
-  std::vector<DepartureCandidate> sweep_departures(std::span<const double> departures,
-                                                   std::optional<Vec2> start) override {
+  std::vector<DepartureCandidate> sweep_departures(std::span<const double> departures, std::optional<Vec2> start,
+                                                   SearchProgress* progress) override {
     std::vector<DepartureCandidate> out(departures.size());
     std::size_t next = 0;
     std::size_t done = 0;
@@ -166,6 +166,7 @@ class MpiMaster final : public MpiExecutor {
       counters_.integration_steps += static_cast<std::uint64_t>(buffer_[4]);
       ++done;
       ++mission_rounds_;
+      if (progress) progress->on_departures(done, departures.size());
       busy[static_cast<std::size_t>(worker)] = 0;
       if (next < departures.size()) hand_out(worker);
     }

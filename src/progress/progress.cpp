@@ -58,6 +58,21 @@ std::string refine_progress_line(std::uint64_t evaluations, std::uint64_t budget
   return text;
 }
 
+std::string departures_progress_line(std::size_t done, std::size_t total, double elapsed_s) {
+  char text[160];
+  const int percent = static_cast<int>(std::floor(100.0 * static_cast<double>(done) /
+                                                  static_cast<double>(std::max<std::size_t>(total, 1))));
+  if (done > 0 && done < total && elapsed_s > 0.0) {
+    const double left = elapsed_s * static_cast<double>(total - done) / static_cast<double>(done);
+    std::snprintf(text, sizeof text, "departures: %zu of %zu planned (%d %%), %.1f s, about %.0f s left", done, total,
+                  percent, elapsed_s, std::ceil(left));
+  } else {
+    std::snprintf(text, sizeof text, "departures: %zu of %zu planned (%d %%), %.1f s", done, total, percent,
+                  elapsed_s);
+  }
+  return text;
+}
+
 ProgressReporter::ProgressReporter(std::FILE* out, bool terminal, std::uint64_t estimate)
     : out_(out), terminal_(terminal), estimate_(estimate) {}
 
@@ -81,6 +96,11 @@ void ProgressReporter::on_refine(std::uint64_t evaluations, std::uint64_t budget
   if (!refine_start_) refine_start_ = now;
   show(refine_progress_line(evaluations, budget, best_arrival,
                             std::chrono::duration<double>(now - *refine_start_).count()));
+}
+
+void ProgressReporter::on_departures(std::size_t done, std::size_t total) {
+  const auto now = std::chrono::steady_clock::now();
+  show(departures_progress_line(done, total, std::chrono::duration<double>(now - start_).count()));
 }
 
 void ProgressReporter::show(const std::string& text) {
