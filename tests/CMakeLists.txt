@@ -40,7 +40,9 @@ foreach(source IN LISTS AUVPLAN_TEST_SOURCES)
     AUVPLAN_CLI_PATH="$<TARGET_FILE:auvplan>")
   if(name STREQUAL "test_mpi")
     # Each case starts up to 4 ranks on a 2-core machine: run them alone.
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE LABELS mpi TIMEOUT 300)
+    # The refinement costs one leg at a time through the MPI executor, a round
+    # trip each: with ranks oversubscribed a case takes minutes, so 15 min.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE LABELS mpi TIMEOUT 900)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endif()
