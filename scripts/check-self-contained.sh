@@ -5,7 +5,7 @@
 #   - relative paths ("../x", "../../x") that, resolved from the file's own
 #     folder or from the repository root, climb out of the repository;
 #   - the names of folders that live beside a clone on a developer's machine
-#     ("shared/data") and absolute paths under /work or /home.
+#     (a sibling "shared" data folder) and absolute paths under /work or /home.
 # Usage: bash scripts/check-self-contained.sh   (exit 0 clean, 1 with the lines)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +20,7 @@ import os, re, sys
 files = [f for f in sys.stdin.buffer.read().decode().split("\0") if f]
 self_name = "scripts/check-self-contained.sh"
 relative = re.compile(r"(?<![\w.])((?:\.\./)+)[\w.-]")
-named = re.compile(r"shared/data|(?<![\w.])/work/|(?<![\w.])/home/[a-z]")
+named = re.compile(r"shared[/]data|(?<![\w.])/work/|(?<![\w.])/home/[a-z]")
 bad = []
 for f in files:
     if f == self_name or not os.path.isfile(f):
