@@ -210,6 +210,12 @@ struct DepartureCandidate {
 /// spanning the field's depth range when it has none.
 [[nodiscard]] std::vector<DiveProfile> mission_profiles(const Mission& mission, const CurrentField& field);
 
+/// A leg as results report it: the band actually flown (the dive-to depth may
+/// be clipped by the bottom), the heading through water at departure and the
+/// mean ground speed (0, and no heading, where the times are infinite).
+[[nodiscard]] Leg make_leg(const EdgeTraverser& traverser, Vec2 from, Vec2 to, double depart, double arrive,
+                           int profile);
+
 /// The straight line from the mission's start (or `start`) to its goal, cut
 /// into legs no longer than the grid spacing so each leg can take its own best
 /// profile: the waypoints `auvplan evaluate --straight` flies with evaluate().

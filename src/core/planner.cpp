@@ -37,25 +37,6 @@ std::vector<double> lower_bounds(const Grid& grid, const CurrentField& field, co
   return bounds;
 }
 
-// A leg as reported: the band actually flown (the dive-to depth may be clipped
-// by the bottom), the heading through water at departure and the mean ground speed.
-Leg make_leg(const EdgeTraverser& traverser, Vec2 from, Vec2 to, double depart, double arrive, int profile) {
-  Leg leg;
-  leg.from = from;
-  leg.to = to;
-  leg.depart = depart;
-  leg.arrive = arrive;
-  leg.profile = profile;
-  leg.length = norm(to - from);
-  if (profile < 0) return leg;
-  const auto index = static_cast<std::size_t>(profile);
-  const DiveProfile band = traverser.band_on_edge(from, to, index).value_or(traverser.profiles()[index]);
-  leg.climb_to = band.climb_to;
-  leg.dive_to = band.dive_to;
-  leg.ground_speed = leg.length / (arrive - depart);
-  leg.heading_deg = traverser.kinematics(from, to, from, depart, index).heading_deg;
-  return leg;
-}
 
 // The mission's field: an analytic model, or a forecast loaded for the
 // mission's region and times (in its frame for geodetic missions).
@@ -96,6 +77,24 @@ void check_in_water(const Mission& m, const CurrentField& field, Vec2 p, const c
 }
 
 }  // namespace
+
+Leg make_leg(const EdgeTraverser& traverser, Vec2 from, Vec2 to, double depart, double arrive, int profile) {
+  Leg leg;
+  leg.from = from;
+  leg.to = to;
+  leg.depart = depart;
+  leg.arrive = arrive;
+  leg.profile = profile;
+  leg.length = norm(to - from);
+  if (profile < 0) return leg;
+  const auto index = static_cast<std::size_t>(profile);
+  const DiveProfile band = traverser.band_on_edge(from, to, index).value_or(traverser.profiles()[index]);
+  leg.climb_to = band.climb_to;
+  leg.dive_to = band.dive_to;
+  leg.ground_speed = std::isfinite(arrive) ? leg.length / (arrive - depart) : 0.0;
+  if (std::isfinite(depart)) leg.heading_deg = traverser.kinematics(from, to, from, depart, index).heading_deg;
+  return leg;
+}
 
 std::vector<DiveProfile> mission_profiles(const Mission& mission, const CurrentField& field) {
   if (mission.dive_profiles) return make_dive_profiles(*mission.dive_profiles);

@@ -29,25 +29,6 @@ class ChainGraph final : public SearchGraph {
   std::size_t nodes_;
 };
 
-// A leg as Planner reports it: the band flown (clipped by the bottom), the
-// heading through water at departure and the mean ground speed.
-Leg make_leg(const EdgeTraverser& traverser, Vec2 from, Vec2 to, double depart, double arrive, int profile) {
-  Leg leg;
-  leg.from = from;
-  leg.to = to;
-  leg.depart = depart;
-  leg.arrive = arrive;
-  leg.profile = profile;
-  leg.length = norm(to - from);
-  if (profile < 0) return leg;
-  const auto index = static_cast<std::size_t>(profile);
-  const DiveProfile band = traverser.band_on_edge(from, to, index).value_or(traverser.profiles()[index]);
-  leg.climb_to = band.climb_to;
-  leg.dive_to = band.dive_to;
-  leg.ground_speed = std::isfinite(arrive) ? leg.length / (arrive - depart) : 0.0;
-  if (std::isfinite(depart)) leg.heading_deg = traverser.kinematics(from, to, from, depart, index).heading_deg;
-  return leg;
-}
 
 }  // namespace
 
