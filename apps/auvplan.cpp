@@ -56,6 +56,8 @@ struct PlanOptions {
   std::string from;                  // replanning: "LON,LAT" (geodetic) or "X,Y"
   std::string at;                    // replanning: ISO UTC (geodetic) or a time (cartesian)
   std::vector<std::string> current;  // replanning: newer forecast files
+  std::string previous;              // replanning: the route being flown (a route file)
+  std::vector<Vec2> previous_points; // its waypoints in the mission's frame, read once by run_plan
   std::vector<std::string> exports;  // FORMAT:PATH
   int max_waypoints = 8;
   bool quiet = false;
@@ -116,6 +118,58 @@ std::unique_ptr<ProgressReporter> make_progress(const Planner& planner, const Pl
 }
 
 
+// A route file (any format evaluate reads) in the mission's frame.
+struct RouteFile {
+  RouteWaypoints route;
+  std::vector<Vec2> waypoints;           // from the mission's start when the file omits it
+  std::vector<std::size_t> source_lines;  // of each waypoint (0: the mission's start)
+  std::optional<PlanResult> planned;     // a result XML planned in this mission's frame
+};
+
+RouteFile read_route_file(const Mission& mission, const std::string& path) {
+  RouteFile file;
+  // Read once: a FIFO or standard input cannot be read twice.
+  const std::string text = read_input_file(path, "route file", max_text_input_bytes, true);
+  file.route = parse_route(text, path);
+  std::optional<LocalFrame> frame;
+  if (mission.geodetic) frame.emplace(mission.geodetic->origin.lon, mission.geodetic->origin.lat);
+  file.waypoints = route_frame_positions(file.route, frame ? &*frame : nullptr);
+  file.source_lines = file.route.lines;
+  if (file.route.format == "result_xml") {
+    // A result planned in this mission's frame is flown on its own frame
+    // coordinates, so re-evaluating it reproduces it bit for bit.
+    PlanResult planned = parse_result_xml(text, path);
+    const bool same_frame = planned.geo.has_value() == mission.geodetic.has_value() &&
+                            (!planned.geo || (planned.geo->origin.lon == mission.geodetic->origin.lon &&
+                                              planned.geo->origin.lat == mission.geodetic->origin.lat));
+    if (same_frame) {
+      file.waypoints = route_positions(planned);
+      file.planned = std::move(planned);
+    }
+  }
+  if (!file.route.includes_start) {
+    file.waypoints.insert(file.waypoints.begin(), mission.start);
+    file.source_lines.insert(file.source_lines.begin(), 0);
+  }
+  return file;
+}
+
+// --previous: the rest of the route being flown from the replanning start.
+std::vector<Vec2> previous_rest(const Mission& mission, const PlanOptions& o, Vec2 from) {
+  // Exports round positions (a goto file to 1e-4 minutes, about 0.2 m): a
+  // route ending within a quarter of the grid spacing ends at the goal.
+  const double tolerance = 0.25 * mission.grid.spacing;
+  std::vector<Vec2> rest = rest_of_route(o.previous_points, from, mission.goal, tolerance);
+  if (rest.empty()) {
+    const double off = o.previous_points.empty() ? 0.0 : norm(o.previous_points.back() - mission.goal);
+    std::ostringstream m;
+    m << "--previous " << o.previous << ": not a route to the mission's goal (it ends " << off
+      << (mission.geodetic ? " m" : "") << " from it)";
+    throw InputError(m.str());
+  }
+  return rest;
+}
+
 // The replanning start and time of --from/--at, in the mission's frame and time.
 PlanRequest base_request(const Planner& planner, const PlanOptions& o) {
   const Mission& mission = planner.mission();
@@ -136,6 +190,8 @@ PlanRequest base_request(const Planner& planner, const PlanOptions& o) {
     request.depart_time = parse_mission_time(o.at, mission_clock(mission), "--at");
     check_in_forecast(planner, *request.depart_time, "--at " + o.at);
   }
+  // The refinement starts from it too: the new route is never slower than flying on.
+  if (!o.previous.empty()) request.routes.push_back(previous_rest(mission, o, request.start.value_or(mission.start)));
   return request;
 }
 
@@ -251,6 +307,24 @@ void print_straight_line(const Mission& mission, const PlanResult& result) {
   std::cout << "\n";
 }
 
+void print_previous_route(const Mission& mission, const PlanResult& result) {
+  if (!result.previous) return;
+  const StraightLineTime& rest = *result.previous;
+  if (!std::isfinite(rest.travel_time)) {
+    std::cout << "previous route: cannot be flown on (" << rest.reason << "): " << rest.reason_message << "\n";
+    return;
+  }
+  std::cout << "previous route: flying on takes " << duration_text(mission, rest.travel_time);
+  if (result.status == SearchStatus::ok) {
+    if (rest.travel_time < result.travel_time) {
+      std::cout << ", faster than the new route by " << duration_text(mission, result.travel_time - rest.travel_time);
+    } else {
+      std::cout << ", the new route saves " << duration_text(mission, rest.travel_time - result.travel_time);
+    }
+  }
+  std::cout << "\n";
+}
+
 // Missions with <scenarios>: the objective and the route's times in each scenario.
 void print_scenarios(const PlanResult& result) {
   if (!result.scenarios) return;
@@ -274,6 +348,11 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
   // The straight line of one forecast says nothing of a route over several.
   if (!result.scenarios) result.straight = fly_straight_line(planner, base_request(planner, o).start, result.depart_time);
+  if (!o.previous.empty()) {
+    const PlanRequest base = base_request(planner, o);
+    result.previous = fly_comparison_route(planner, base.routes.back(), result.depart_time,
+                                           "--previous " + o.previous + " (its rest from the start)");
+  }
   result.stats.executor = to_string(config.kind);
   result.stats.level = to_string(config.level);
   result.stats.workers = config.kind == ExecutorKind::serial ? 1 : config.workers;
@@ -296,6 +375,7 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
       if (!result.reason.empty()) std::cout << " (" << result.reason << "): " << result.reason_message;
       std::cout << "\n";
     }
+    print_previous_route(planner.mission(), result);
     print_straight_line(planner.mission(), result);
   }
   return result.status == SearchStatus::ok ? exit_code_ok : exit_code_no_route;
@@ -402,8 +482,12 @@ int run_plan_scenarios(Mission mission, const PlanOptions& o, const ExecutorConf
   return report_plan(planner.scenario(0), o, result, config, candidates, process_cpu_seconds());
 }
 
-int run_plan(int argc, char** argv, const PlanOptions& o) {
-  Mission mission = read_mission(o.mission);
+int run_plan(int argc, char** argv, const PlanOptions& options) {
+  Mission mission = read_mission(options.mission);
+  PlanOptions o = options;
+  if (!o.previous.empty() && o.from.empty()) {
+    throw InputError("--previous " + o.previous + ": needs --from (where the vehicle is now)");
+  }
   if (!o.scenario.empty()) {
     if (!mission.scenarios) throw InputError("--scenario " + o.scenario + ": the mission has no <scenarios>");
     const std::vector<Scenario>& list = mission.scenarios->scenarios;
@@ -421,6 +505,7 @@ int run_plan(int argc, char** argv, const PlanOptions& o) {
     if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
     return run_plan_scenarios(std::move(mission), o, executor_config(o));
   }
+  if (!o.previous.empty()) o.previous_points = read_route_file(mission, o.previous).waypoints;
   if (!o.current.empty()) {
     if (mission.current.model != "netcdf") throw InputError("--current: the mission's current model is not netcdf");
     mission.current.files = o.current;
@@ -479,36 +564,22 @@ int run_evaluate(const EvaluateCliOptions& o) {
     waypoints = straight_line(mission);  // the library's, as plan's straight_travel_time
     options.source = "--straight";
   } else {
-    // The route file is read once: a FIFO or standard input cannot be read twice.
-    const std::string route_text = read_input_file(o.route, "route file", max_text_input_bytes, true);
-    const RouteWaypoints route = parse_route(route_text, o.route);
-    std::optional<LocalFrame> frame;
-    if (mission.geodetic) frame.emplace(mission.geodetic->origin.lon, mission.geodetic->origin.lat);
-    waypoints = route_frame_positions(route, frame ? &*frame : nullptr);
+    RouteFile file = read_route_file(mission, o.route);
+    waypoints = std::move(file.waypoints);
     options.source = o.route;
-    options.source_lines = route.lines;
-    if (route.format == "result_xml") {
-      // A result planned in this mission's frame is flown on its own frame
-      // coordinates, so re-evaluating it reproduces it bit for bit.
-      const PlanResult planned = parse_result_xml(route_text, o.route);
-      const bool same_frame = planned.geo.has_value() == mission.geodetic.has_value() &&
-                              (!planned.geo || (planned.geo->origin.lon == mission.geodetic->origin.lon &&
-                                                planned.geo->origin.lat == mission.geodetic->origin.lat));
-      if (same_frame) waypoints = route_positions(planned);
+    options.source_lines = std::move(file.source_lines);
+    if (file.planned) {
       // Its profiles are committed when they index the same table.
+      const PlanResult& planned = *file.planned;
       bool same_table = planned.profiles.size() == planner.profiles().size();
       for (std::size_t p = 0; same_table && p < planned.profiles.size(); ++p) {
         same_table = planned.profiles[p].climb_to == planner.profiles()[p].climb_to &&
                      planned.profiles[p].dive_to == planner.profiles()[p].dive_to;
       }
       for (const Leg& leg : planned.legs) same_table = same_table && leg.profile >= 0;
-      if (same_frame && same_table && route.includes_start) {
+      if (same_table && file.route.includes_start) {
         for (const Leg& leg : planned.legs) committed.push_back(leg.profile);
       }
-    }
-    if (!route.includes_start) {
-      waypoints.insert(waypoints.begin(), mission.start);
-      options.source_lines.insert(options.source_lines.begin(), 0);
     }
   }
   if (!o.profile.empty()) {
@@ -732,6 +803,9 @@ int main(int argc, char** argv) {
                        "Replan departing at this time: ISO 8601 UTC, a duration from the mission's time 0 (6h) or a "
                        "number in the mission's time unit; must lie in the forecast");
   plan_cmd->add_option("--current", plan.current, "Replan with these newer forecast files (netcdf missions)");
+  plan_cmd->add_option("--previous", plan.previous,
+                       "Replan with the route being flown (any route file evaluate reads): the new route is never "
+                       "slower than flying on along it from the --from position");
   plan_cmd->add_option("--refine", plan.refine,
                        "on: refine the graph route toward the continuous optimum (free waypoints) | off: the "
                        "graph route (default: the mission's <search refine>, on)")

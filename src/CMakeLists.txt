@@ -24,6 +24,7 @@ add_library(auvplan_core STATIC
   scenarios/robust_search.cpp
   scenarios/scenario_executor.cpp
   scenarios/scenario_planner.cpp
+  refine/rest_of_route.cpp
   refine/route_refiner.cpp
   core/planner.cpp
   parallel/chunked_executor.cpp

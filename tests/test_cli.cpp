@@ -794,3 +794,66 @@ TEST(CliReasons, AGoalInAPocketOfWaterIsUnreachable) {
   EXPECT_EQ(j.at("reason"), "unreachable_goal") << j.dump();
   EXPECT_TRUE(contains(j.at("reason_message").get<std::string>(), "move the goal or use a finer grid")) << j.dump();
 }
+
+// plan --previous: replanning with the route being flown (a result XML or an
+// export) reports flying on beside the new route, which is never slower.
+TEST(CliReplan, PreviousRouteIsFlownOnAndNeverBeaten) {
+  const TempDir dir;
+  const std::string planned = dir.file("planned.xml");
+  const std::string csv = dir.file("planned.csv");
+  ASSERT_EQ(run_cli({"plan", example, "-o", planned, "--export", "csv:" + csv, "-q"}).code, 0);
+  const auvplan::PlanResult first = auvplan::read_result_xml(planned);
+  const auvplan::Leg& leg = first.legs[first.legs.size() / 2];
+  const auvplan::Vec2 here = 0.5 * (leg.from + leg.to);
+  std::ostringstream from;
+  from.precision(17);
+  from << here.x << "," << here.y;
+  std::ostringstream at;
+  at.precision(17);
+  at << 0.5 * (leg.depart + leg.arrive);
+  for (const std::string& route : {planned, csv}) {
+    SCOPED_TRACE(route);
+    std::vector<double> previous;
+    for (const std::string refine : {"on", "off"}) {
+      const CliRun r = run_cli({"plan", example, "--from", from.str(), "--at", at.str(), "--previous", route,
+                                "--refine", refine, "--json", "-q"});
+      ASSERT_EQ(r.code, 0) << describe(r);
+      const nlohmann::json j = json_of(r);
+      previous.push_back(j.at("previous_travel_time").get<double>());
+      // The refinement starts from the rest of the route: never slower than it.
+      if (refine == "on") {
+        EXPECT_LE(j.at("travel_time").get<double>(), previous.back());
+      }
+    }
+    // Flying on does not depend on how the new route is planned.
+    EXPECT_EQ(previous[0], previous[1]);
+    EXPECT_GT(previous[0], 0.0);
+    EXPECT_LT(previous[0], first.travel_time);
+  }
+  const CliRun text = run_cli({"plan", example, "--from", from.str(), "--at", at.str(), "--previous", planned, "-q"});
+  ASSERT_EQ(text.code, 0) << describe(text);
+  EXPECT_TRUE(contains(text.out, "previous route: flying on takes ")) << text.out;
+  EXPECT_TRUE(contains(text.out, "the new route saves ")) << text.out;
+}
+
+TEST(CliReplan, PreviousRouteRefusalsExitTwo) {
+  const TempDir dir;
+  const std::string planned = dir.file("planned.xml");
+  ASSERT_EQ(run_cli({"plan", example, "-o", planned, "-q"}).code, 0);
+  const CliRun alone = run_cli({"plan", example, "--previous", planned, "-q"});
+  EXPECT_EQ(alone.code, 2);
+  EXPECT_TRUE(contains(alone.err, "--previous " + planned + ": needs --from")) << alone.err;
+  EXPECT_TRUE(alone.out.empty());
+  // A route to somewhere else.
+  const std::string elsewhere = dir.file("elsewhere.csv");
+  {
+    std::ofstream f(elsewhere);
+    f << "x,y\n0.5,0.5\n3,2\n";
+  }
+  const CliRun wrong = run_cli({"plan", example, "--from", "1,1", "--previous", elsewhere, "-q"});
+  EXPECT_EQ(wrong.code, 2) << describe(wrong);
+  EXPECT_TRUE(contains(wrong.err, "--previous " + elsewhere + ": not a route to the mission's goal")) << wrong.err;
+  const CliRun missing = run_cli({"plan", example, "--from", "1,1", "--previous", dir.file("none.xml"), "-q"});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_TRUE(contains(missing.err, "none.xml")) << missing.err;
+}

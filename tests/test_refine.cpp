@@ -353,3 +353,56 @@ TEST(RefineRealData, LofotenStaysInTheWaterAndAboveTheBottomMargin) { check_real
 TEST(RefineRealData, ArcticStaysInTheWaterAndAboveTheBottomMargin) { check_real_route("examples/arctic-zlevels.xml"); }
 
 }  // namespace
+
+// rest_of_route: flying on from a point means flying to the end of the leg
+// nearest to it, then along the rest, to the goal.
+TEST(RestOfRoute, FromTheNearestLegOnToTheGoal) {
+  const std::vector<Vec2> route{{0, 0}, {4, 0}, {4, 4}, {8, 4}};
+  const Vec2 goal{8, 4};
+  // On the second leg, beside it, and on a vertex (the first leg ending there wins).
+  EXPECT_EQ(rest_of_route(route, {4, 1.5}, goal, 0.0), (std::vector<Vec2>{{4, 1.5}, {4, 4}, {8, 4}}));
+  EXPECT_EQ(rest_of_route(route, {4.3, 2}, goal, 0.0), (std::vector<Vec2>{{4.3, 2}, {4, 4}, {8, 4}}));
+  EXPECT_EQ(rest_of_route(route, {4, 0}, goal, 0.0), (std::vector<Vec2>{{4, 0}, {4, 4}, {8, 4}}));
+  // Before the start: the whole route.
+  EXPECT_EQ(rest_of_route(route, {-1, 0}, goal, 0.0), (std::vector<Vec2>{{-1, 0}, {4, 0}, {4, 4}, {8, 4}}));
+  // On the last leg: straight to the goal.
+  EXPECT_EQ(rest_of_route(route, {6, 4.2}, goal, 0.0), (std::vector<Vec2>{{6, 4.2}, {8, 4}}));
+}
+
+TEST(RestOfRoute, EndsExactlyAtTheGoalOrIsNotARouteToIt) {
+  const std::vector<Vec2> route{{0, 0}, {4, 0}, {8.1, 4}};
+  // Within the tolerance the last point becomes the goal, bit for bit.
+  const std::vector<Vec2> rest = rest_of_route(route, {1, 0}, {8, 4}, 0.25);
+  ASSERT_EQ(rest.size(), 3u);
+  EXPECT_EQ(rest.back(), (Vec2{8, 4}));
+  EXPECT_TRUE(rest_of_route(route, {1, 0}, {8, 4}, 0.05).empty());
+  EXPECT_TRUE(rest_of_route(std::vector<Vec2>{{8, 4}}, {1, 0}, {8, 4}, 1.0).empty());
+  EXPECT_TRUE(rest_of_route(std::vector<Vec2>{}, {1, 0}, {8, 4}, 1.0).empty());
+}
+
+// Replanning with the rest of the route flown on: on a coarse grid whose graph
+// route is slower than the route being flown, the new plan keeps up with it.
+TEST(RestOfRoute, ReplanningWithItIsNeverSlowerThanFlyingOn) {
+  const Planner planner(paper_mission());
+  const PlanResult planned = planner.plan();
+  ASSERT_EQ(planned.status, SearchStatus::ok);
+  const std::vector<Vec2> points = route_positions(planned);
+  const Leg& leg = planned.legs[planned.legs.size() / 2];
+  // Halfway along a leg, at the time the vehicle is there (the leg's mean pace).
+  const Vec2 here = 0.5 * (leg.from + leg.to);
+  const double at = 0.5 * (leg.depart + leg.arrive);
+  const std::vector<Vec2> rest = rest_of_route(points, here, planner.mission().goal, 0.0);
+  ASSERT_GE(rest.size(), 2u);
+  EXPECT_EQ(rest[1], leg.to);
+  EvaluateOptions flown_options;
+  flown_options.depart_time = at;
+  const PlanResult flown = planner.evaluate(rest, flown_options);
+  ASSERT_EQ(flown.status, SearchStatus::ok);
+  PlanRequest request;
+  request.start = here;
+  request.depart_time = at;
+  request.routes.push_back(rest);
+  const PlanResult again = planner.plan(request);
+  ASSERT_EQ(again.status, SearchStatus::ok);
+  EXPECT_LE(again.arrival_time, flown.arrival_time);
+}

@@ -16,12 +16,12 @@ _auvplan() {
     --lookahead-mode) COMPREPLY=($(compgen -W "batch window" -- "${cur}")); return ;;
     --sectors) COMPREPLY=($(compgen -W "1 2 3 4" -- "${cur}")); return ;;
     --refine) COMPREPLY=($(compgen -W "on off" -- "${cur}")); return ;;
-    -o|--output|--current|--export) COMPREPLY=($(compgen -f -- "${cur}")); return ;;
+    -o|--output|--current|--previous|--export) COMPREPLY=($(compgen -f -- "${cur}")); return ;;
   esac
   local options
   case "${sub}" in
     plan) options="-o --output --json --algorithm --executor --workers --threads --level --lookahead
-                   --lookahead-mode --idle --depart-window --worker-timeout --from --at --current -q --quiet
+                   --lookahead-mode --idle --depart-window --worker-timeout --from --at --previous --current -q --quiet
                    --progress --spacing --sectors --refine --max-labels --scenario --export --max-waypoints
                    --help" ;;
     evaluate) options="--straight --profile --at -o --output --json --export --max-waypoints --help" ;;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 
 #include "auvplan/geometry.hpp"
@@ -52,6 +53,12 @@ void check_in_forecast(const Planner& planner, double t, const std::string& what
 /// with Planner::evaluate (as `auvplan evaluate --straight` does), leaving at
 /// `depart`. A line over land or out of the region is infeasible with that reason.
 [[nodiscard]] StraightLineTime fly_straight_line(const Planner& planner, std::optional<Vec2> start, double depart);
+
+/// Flies `waypoints` (frame coordinates) with Planner::evaluate, leaving at
+/// `depart`; `source` names them in messages. A route with a waypoint over
+/// land or out of the region is infeasible with that reason.
+[[nodiscard]] StraightLineTime fly_comparison_route(const Planner& planner, std::span<const Vec2> waypoints,
+                                                    double depart, const std::string& source);
 
 /// Sets result.reason and result.reason_message from a diagnosis.
 void apply_diagnosis(PlanResult& result, const NoRouteDiagnosis& diagnosis);

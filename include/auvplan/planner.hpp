@@ -56,8 +56,9 @@ struct GeoReference {
   [[nodiscard]] LocalFrame frame() const { return LocalFrame(origin.lon, origin.lat); }
 };
 
-/// The straight line from start to goal flown by Planner::evaluate, reported
-/// beside a planned route so a user sees when the route is not the better one.
+/// A route flown by Planner::evaluate beside a planned one (the straight line
+/// from start to goal; when replanning, the rest of the route being flown), so
+/// a user sees when the planned route is not the better one.
 struct StraightLineTime {
   double travel_time = 0.0;    // time units; infinity when the line cannot be flown
   std::string reason;          // infeasible: a code of diagnose.hpp
@@ -113,6 +114,9 @@ struct PlanResult {
   std::string reason;
   std::string reason_message;
   std::optional<StraightLineTime> straight;  // set by fly_straight_line (diagnose.hpp) when asked for
+  /// Replanning with the route being flown: the rest of it from the new start
+  /// (rest_of_route, refine.hpp), flown by fly_comparison_route when asked for.
+  std::optional<StraightLineTime> previous;
   /// Missions with <scenarios>: the objective and every scenario's times.
   std::optional<ScenarioSummary> scenarios;
 };

@@ -80,4 +80,13 @@ using WaypointCheck = std::function<bool(Vec2)>;
                                      const RefineSettings& settings, EdgeCostExecutor& executor,
                                      RefineStats* stats = nullptr, SearchProgress* progress = nullptr);
 
+/// The rest of a route being flown, for replanning from `from` on: `from`,
+/// then the route's waypoints after the point of the route nearest to `from`
+/// (the first such point where several are equally near), the last one
+/// replaced by `goal`. Empty when the route has fewer than two points or ends
+/// farther than `goal_tolerance` (length units) from `goal`: it is then not a
+/// route to this goal.
+[[nodiscard]] std::vector<Vec2> rest_of_route(std::span<const Vec2> route, Vec2 from, Vec2 goal,
+                                              double goal_tolerance);
+
 }  // namespace auvplan

@@ -350,12 +350,17 @@ NoRouteDiagnosis diagnose_no_route(const Planner& planner, const Grid& grid, dou
 }
 
 StraightLineTime fly_straight_line(const Planner& planner, std::optional<Vec2> start, double depart) {
+  return fly_comparison_route(planner, straight_line(planner.mission(), start), depart, "the straight line");
+}
+
+StraightLineTime fly_comparison_route(const Planner& planner, std::span<const Vec2> waypoints, double depart,
+                                      const std::string& source) {
   StraightLineTime line;
   EvaluateOptions options;
   options.depart_time = depart;
-  options.source = "the straight line";
+  options.source = source;
   try {
-    const PlanResult flown = planner.evaluate(straight_line(planner.mission(), start), options);
+    const PlanResult flown = planner.evaluate(waypoints, options);
     line.travel_time = flown.status == SearchStatus::ok ? flown.travel_time : infeasible_time;
     line.reason = flown.reason;
     line.reason_message = flown.reason_message;

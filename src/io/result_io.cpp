@@ -303,6 +303,13 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                 {"total_seconds", r.stats.total_seconds}};
   if (cpu_seconds >= 0.0) j["stats"]["cpu_seconds"] = cpu_seconds;
   if (!r.infeasible_legs.empty()) j["infeasible_legs"] = r.infeasible_legs;
+  if (r.previous) {
+    j["previous_travel_time"] = finite_or_null(r.previous->travel_time);
+    if (!std::isfinite(r.previous->travel_time)) {
+      j["previous_reason"] = r.previous->reason;
+      j["previous_reason_message"] = r.previous->reason_message;
+    }
+  }
   if (r.straight) {
     j["straight_travel_time"] = finite_or_null(r.straight->travel_time);
     if (!std::isfinite(r.straight->travel_time)) {
