@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "auvplan/error.hpp"
 #include "auvplan/traverse.hpp"
@@ -68,6 +69,28 @@ constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -
                  e6 = 22.0 / 525, e7 = -1.0 / 40;
 }  // namespace dp
 
+// What a band's mean current depends on: two bands with equal signatures have
+// bit-identical band means at every point and time. The jet's depth enters
+// only through the surface layer's band weight; the uniform and shear fields
+// do not depend on depth; any other field through the band itself.
+struct BandSignature {
+  double first;
+  double second;
+  friend bool operator==(const BandSignature&, const BandSignature&) = default;
+};
+template <class Field>
+BandSignature band_signature(const Field& field, double top, double bottom) noexcept {
+  if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
+    return {field::surface_layer_band_weight(top, bottom, field.parameters().z_surface), 0.0};
+  } else if constexpr (std::is_same_v<Field, field::UniformField> || std::is_same_v<Field, field::LinearShearField>) {
+    (void)field;
+    return {0.0, 0.0};
+  } else {
+    (void)field;
+    return {top, bottom};
+  }
+}
+
 // Integrates dt/ds = 1/g along the edge with the embedded Dormand-Prince 5(4)
 // pair and step-size control, one profile at a time. The local error of each
 // step is held below tolerance * h * pace, so the relative error of the travel
@@ -90,6 +113,15 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
 
   EdgeEnvironment environment;
   if (base.land_sampling_step() > 0.0) environment = sample_environment(base, a, b);
+  // Bands whose band means are identical everywhere (band_signature) have
+  // identical integrations: the first one's result is reused, bit for bit.
+  // Counters count a reused profile as if integrated, so they do not depend
+  // on how an executor splits the profiles of an edge.
+  constexpr std::size_t remembered = 32;
+  BandSignature seen[remembered];
+  std::size_t seen_profile[remembered];
+  std::uint64_t seen_steps[remembered];
+  std::size_t seen_count = 0;
   for (std::size_t p = 0; p < count; ++p) {
     const auto band = clip_to_bottom(profiles[p], environment, settings);
     if (!band) {
@@ -98,6 +130,19 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
     }
     const double top = band->climb_to;
     const double bottom = band->dive_to;
+    const BandSignature signature = band_signature(field, top, bottom);
+    std::size_t same = seen_count;
+    for (std::size_t q = 0; q < seen_count; ++q) {
+      if (seen[q] == signature) {
+        same = q;
+        break;
+      }
+    }
+    if (same < seen_count) {
+      out[p] = out[seen_profile[same]];
+      counters.integration_steps += seen_steps[same];
+      continue;
+    }
     // Pace dt/ds at arc length s and time t; 0 flags infeasibility (NaN
     // currents, outside the data, compare false and land there too).
     const auto pace = [&](double s, double t) noexcept {
@@ -176,6 +221,12 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
     }
     counters.integration_steps += attempts;
     out[p] = feasible ? t - t0 : infeasible_time;
+    if (seen_count < remembered) {
+      seen[seen_count] = signature;
+      seen_profile[seen_count] = p;
+      seen_steps[seen_count] = attempts;
+      ++seen_count;
+    }
   }
   counters.profile_evaluations += count;
 }
