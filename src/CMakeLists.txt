@@ -20,6 +20,7 @@ add_library(auvplan_core STATIC
   profiles/dive_profiles.cpp
   traverse/edge_traverser.cpp
   grid/grid.cpp
+  bounds/graph_bounds.cpp
   search/time_dependent_search.cpp
   scenarios/robust_search.cpp
   scenarios/scenario_executor.cpp

@@ -26,6 +26,7 @@ set(AUVPLAN_TEST_SOURCES
   test_scenarios.cpp
   test_refine.cpp
   test_regression.cpp
+  test_bounds.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)

@@ -17,6 +17,7 @@
 #include "auvplan/times.hpp"
 #include "auvplan/refine.hpp"
 #include "field/netcdf_field.hpp"
+#include "auvplan/bounds.hpp"
 #include "parallel/tsan_annotations.hpp"
 
 namespace auvplan {
@@ -28,13 +29,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 std::vector<double> lower_bounds(const Grid& grid, const CurrentField& field, const Region& region,
                                  double vehicle_speed) {
-  // Ground speed never exceeds V + |c|, so distance / (V + bound) is admissible,
-  // and consistent by the triangle inequality.
-  const double fastest = vehicle_speed + field.speed_bound(region);
-  const Vec2 goal = grid.position(grid.goal());
-  std::vector<double> bounds(grid.node_count());
-  for (NodeId v = 0; v < bounds.size(); ++v) bounds[v] = norm(goal - grid.position(v)) / fastest;
-  return bounds;
+  // Ground speed never exceeds V + |c|: the backward search of bounds.hpp over
+  // edges weighted with the largest current each can meet (tiles about one
+  // edge reach wide) is admissible and consistent.
+  const double reach = grid.config().spacing * grid.config().sectors;
+  const SpeedTiles tiles(field, region, reach);
+  return graph_lower_bounds(grid, tiles, vehicle_speed);
 }
 
 

@@ -83,12 +83,21 @@ class MeanderingJetField final : public CurrentField {
     return v;
   }
 
-  double speed_bound(const Region&) const override {
-    // |u_jet| = sech^2(eta)/D <= 1. For v: |sech^2 * kB sin/D| < 1 and
-    // |sech^2(eta) eta| <= 0.4478 < 0.45, |k^3 B^2 sin cos / D^2| <= k^2 |B| / 2.
+  double speed_bound(const Region& region) const override {
+    // |u_jet| = sech^2(eta)/D <= sech^2(eta). For v: |sech^2 * kB sin/D| < sech^2
+    // and |k^3 B^2 sin cos / D^2| <= k^2 |B| / 2, times |sech^2(eta) eta|, which
+    // is at most 0.4478 < 0.45 (at |eta| = 0.772) and falls beyond. Away from
+    // the meander's reach |y| <= B_max, |eta| >= distance / D_max.
     const double b_max = std::abs(p_.B0) + std::abs(p_.epsilon);
-    const double u_max = 1.0 + std::abs(p_.W0);
-    const double v_max = 1.0 + 0.45 * p_.k * p_.k * b_max / 2.0;
+    const double d_max = std::sqrt(1.0 + p_.k * p_.k * b_max * b_max);
+    const double distance = std::max({0.0, region.y_min - b_max, -b_max - region.y_max});
+    const double eta_min = distance / d_max;
+    const double c = std::cosh(eta_min);
+    const double sech2 = std::isfinite(c) ? 1.0 / (c * c) : 0.0;
+    const double eta_sech2 = eta_min <= 0.78 ? 0.45 : eta_min * sech2;
+    constexpr double margin = 1.0 + 1e-12;  // rounding of the terms above
+    const double u_max = margin * sech2 + std::abs(p_.W0);
+    const double v_max = margin * (sech2 + eta_sech2 * p_.k * p_.k * b_max / 2.0);
     return std::hypot(u_max, v_max);
   }
 
