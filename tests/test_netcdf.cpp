@@ -25,6 +25,7 @@
 #include "field/netcdf_field.hpp"
 #include "field/netcdf_reader.hpp"
 #include "field/roms_vertical.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -1713,4 +1714,35 @@ TEST(NetcdfField, EvaluationCostAndMemory) {
   EXPECT_LT(n->info().memory_bytes, 2 * expect_bytes(n->info()) + 200000);
   EXPECT_LT(a->info().memory_bytes, 2 * expect_bytes(a->info()) + 200000);
   EXPECT_GE(a->info().peak_load_bytes, a->info().memory_bytes);
+}
+
+// The traverser's tabulated band means (per column, once per band) must give
+// band_mean's values bit for bit, wherever the field is water, at any time.
+TEST(NetcdfNordic, TabulatedBandMeansEqualBandMeanBitForBit) {
+  const LocalFrame frame(14.0, 67.35);
+  const auto field = auvplan::field::load_netcdf_field(nordic_config(frame));
+  std::mt19937_64 rng(auvplan::testing::test_seed());
+  SCOPED_TRACE("seed " + std::to_string(auvplan::testing::test_seed()));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0;
+  for (const auto& [top, bottom] : std::vector<std::pair<double, double>>{{0.0, 200.0}, {13.3, 63.3}, {40.0, 90.0}}) {
+    const std::vector<Vec2> table = field->column_band_means(top, bottom);
+    ASSERT_EQ(table.size(), field->column_count());
+    for (int i = 0; i < 3000; ++i) {
+      const double x = -80e3 + 160e3 * unit(rng);
+      const double y = -60e3 + 120e3 * unit(rng);
+      const double t = 2 * 86400.0 * unit(rng);
+      const Vec2 a = field->band_mean(x, y, top, bottom, t);
+      const Vec2 b = field->band_mean_tabulated(x, y, t, table.data());
+      if (std::isnan(a.x)) {
+        EXPECT_TRUE(std::isnan(b.x));
+        continue;
+      }
+      ++compared;
+      EXPECT_EQ(a.x, b.x);
+      EXPECT_EQ(a.y, b.y);
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_TRUE(field->column_band_means(10.0, 10.0).empty());  // a point: band_mean's own rule
 }

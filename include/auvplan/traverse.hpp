@@ -108,15 +108,21 @@ class EdgeTraverser {
   /// ceil(length / max_step), at least 1. Executors balance work with it.
   [[nodiscard]] int steps_for_length(double length) const noexcept;
 
+  /// `band_tables[p]`: the field's tabulated band means for profiles[p]'s
+  /// unclipped band, or null (netcdf fields only; null for the others).
   using Kernel = void (*)(const CurrentField& field, const TraverseSettings& settings, Vec2 a, Vec2 b,
-                          double t0, double cutoff, const DiveProfile* profiles, std::size_t count,
-                          double* out, TraverseCounters& counters);
+                          double t0, double cutoff, const DiveProfile* profiles, const Vec2* const* band_tables,
+                          std::size_t count, double* out, TraverseCounters& counters);
 
  private:
   std::shared_ptr<const CurrentField> field_;
   std::vector<DiveProfile> profiles_;
   TraverseSettings settings_;
   Kernel kernel_;
+  // Tabulated band means (netcdf fields), shared by copies; band_table_of_[p]
+  // points into them for profile p, or is null.
+  std::shared_ptr<const std::vector<std::vector<Vec2>>> band_tables_;
+  std::vector<const Vec2*> band_table_of_;
 };
 
 /// Reduces travel times to the best profile: least time, ties to the lower index.

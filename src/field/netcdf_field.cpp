@@ -333,6 +333,42 @@ Vec2 NetcdfField::evaluate(double x, double y, double z_top, double z_bottom, do
   return acc;
 }
 
+std::vector<Vec2> NetcdfField::column_band_means(double z_top, double z_bottom) const {
+  std::vector<Vec2> table;
+  if (!(z_bottom - z_top > 1e-6) || !std::isfinite(z_top) || !std::isfinite(z_bottom)) return table;
+  const std::size_t nodes = ni_ * nj_;
+  table.assign(column_count(), Vec2{nan, nan});
+  for (std::size_t c = 0; c < table.size(); ++c) {
+    if (wet_[c % nodes] && count_[c] > 0) table[c] = column_mean(c, z_top, z_bottom);
+  }
+  return table;
+}
+
+Vec2 NetcdfField::band_mean_tabulated(double x, double y, double t, const Vec2* table) const noexcept {
+  // evaluate() with column_mean replaced by the table: keep the two in step.
+  constexpr Vec2 none{nan, nan};
+  Stencil st;
+  std::size_t r0 = 0;
+  std::size_t r1 = 0;
+  double w0 = 0.0;
+  double w1 = 0.0;
+  if (!time_weights(t, r0, w0, r1, w1) || !stencil(x, y, st)) return none;
+  const std::size_t nodes = ni_ * nj_;
+  Vec2 acc{0.0, 0.0};
+  for (int rec = 0; rec < 2; ++rec) {
+    const double wt = rec == 0 ? w0 : w1;
+    if (wt == 0.0) continue;
+    const std::size_t base = (rec == 0 ? r0 : r1) * nodes;
+    for (int k = 0; k < st.n; ++k) {
+      const Vec2 value = table[base + st.node[k]];
+      const double w = wt * st.weight[k];
+      acc.x += w * value.x;
+      acc.y += w * value.y;
+    }
+  }
+  return acc;
+}
+
 Vec2 NetcdfField::velocity(double x, double y, double z, double t) const { return evaluate(x, y, z, z, t, true); }
 
 Vec2 NetcdfField::band_mean(double x, double y, double z_top, double z_bottom, double t) const {

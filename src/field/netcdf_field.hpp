@@ -141,6 +141,18 @@ class NetcdfField final : public CurrentField {
 
   [[nodiscard]] const NetcdfFieldInfo& info() const noexcept { return info_; }
 
+  /// The band mean of every column (record x node; NaN at dry nodes) for the
+  /// band [z_top, z_bottom] (m): what band_mean integrates at the stencil's
+  /// nodes, tabulated once for a band the traverser flies often. Empty when
+  /// band_mean would treat the band as a point (thinner than 1e-6 m).
+  [[nodiscard]] std::vector<Vec2> column_band_means(double z_top, double z_bottom) const;
+  /// band_mean(x, y, z_top, z_bottom, t) from that band's column_band_means:
+  /// the same arithmetic in the same order, so bit-identical, without the
+  /// depth integration.
+  [[nodiscard]] Vec2 band_mean_tabulated(double x, double y, double t, const Vec2* table) const noexcept;
+  /// Entries of a column_band_means table.
+  [[nodiscard]] std::size_t column_count() const noexcept { return nrec_ * ni_ * nj_; }
+
   /// Test and diagnostic hook: the stored profile of the node at file indices
   /// (i_file, j_file) for loaded record `record` (0-based among the loaded).
   struct NodeProfile {

@@ -100,8 +100,8 @@ BandSignature band_signature(const Field& field, double top, double bottom) noex
 // infeasible. `Field` is the concrete model, so band_mean binds statically.
 template <class Field>
 void integrate_edge(const CurrentField& base, const TraverseSettings& settings, Vec2 a, Vec2 b, double t0,
-                    double cutoff, const DiveProfile* profiles, std::size_t count, double* out,
-                    TraverseCounters& counters) {
+                    double cutoff, const DiveProfile* profiles, const Vec2* const* band_tables, std::size_t count,
+                    double* out, TraverseCounters& counters) {
   const Field& field = static_cast<const Field&>(base);
   const Vec2 delta = b - a;
   const double length = norm(delta);
@@ -143,11 +143,27 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       counters.integration_steps += seen_steps[same];
       continue;
     }
+    // A band not clipped by the bottom has its band means tabulated per column.
+    const Vec2* table = nullptr;
+    if constexpr (std::is_same_v<Field, field::NetcdfField>) {
+      if (band_tables != nullptr && top == profiles[p].climb_to && bottom == profiles[p].dive_to) {
+        table = band_tables[p];
+      }
+    } else {
+      (void)band_tables;
+    }
     // Pace dt/ds at arc length s and time t; 0 flags infeasibility (NaN
     // currents, outside the data, compare false and land there too).
     const auto pace = [&](double s, double t) noexcept {
       const double f = s / length;
-      const Vec2 c = field.band_mean(a.x + f * delta.x, a.y + f * delta.y, top, bottom, t);
+      const double x = a.x + f * delta.x;
+      const double y = a.y + f * delta.y;
+      Vec2 c;
+      if constexpr (std::is_same_v<Field, field::NetcdfField>) {
+        c = table != nullptr ? field.band_mean_tabulated(x, y, t, table) : field.band_mean(x, y, top, bottom, t);
+      } else {
+        c = field.band_mean(x, y, top, bottom, t);
+      }
       const GroundSpeed g = ground_speed(c, e, V);
       return g.feasible ? 1.0 / g.value : 0.0;
     };
@@ -260,6 +276,21 @@ EdgeTraverser::EdgeTraverser(std::shared_ptr<const CurrentField> field, std::vec
   if (settings_.max_steps < 1) throw InputError("<integration> max_steps: must be >= 1");
   if (!(settings_.bottom_margin >= 0.0)) throw InputError("<vehicle> bottom_margin: must be >= 0 (m)");
   kernel_ = select_kernel(*field_);
+  if (const auto* nc = dynamic_cast<const field::NetcdfField*>(field_.get())) {
+    // Tabulate the band means of each distinct band, within a memory budget
+    // (64 MiB of tables): beyond it bands are integrated per call as before.
+    constexpr std::size_t budget = std::size_t{64} << 20;
+    const std::size_t bytes = nc->column_count() * sizeof(Vec2);
+    band_table_of_.assign(profiles_.size(), nullptr);
+    auto tables = std::make_shared<std::vector<std::vector<Vec2>>>();
+    tables->reserve(profiles_.size());
+    for (std::size_t p = 0; p < profiles_.size(); ++p) {
+      if ((tables->size() + 1) * bytes > budget) break;
+      tables->push_back(nc->column_band_means(profiles_[p].climb_to, profiles_[p].dive_to));
+      if (!tables->back().empty()) band_table_of_[p] = tables->back().data();
+    }
+    band_tables_ = std::move(tables);
+  }
 }
 
 int EdgeTraverser::steps_for_length(double length) const noexcept {
@@ -269,7 +300,8 @@ int EdgeTraverser::steps_for_length(double length) const noexcept {
 
 void EdgeTraverser::travel_times(Vec2 a, Vec2 b, double t0, std::size_t first, std::span<double> out,
                                  TraverseCounters& counters, double cutoff) const {
-  kernel_(*field_, settings_, a, b, t0, cutoff, profiles_.data() + first, out.size(), out.data(), counters);
+  kernel_(*field_, settings_, a, b, t0, cutoff, profiles_.data() + first,
+          band_table_of_.empty() ? nullptr : band_table_of_.data() + first, out.size(), out.data(), counters);
 }
 
 double EdgeTraverser::travel_time(Vec2 a, Vec2 b, double t0, std::size_t profile,
