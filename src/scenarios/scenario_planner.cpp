@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "auvplan/bounds.hpp"
 #include "auvplan/error.hpp"
 #include "auvplan/scenarios.hpp"
 
@@ -122,14 +123,13 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   options.profiles = profiles().size();
   options.max_labels_per_node = request.max_labels_per_node;
   if (mission_.search.algorithm == SearchAlgorithm::astar) {
-    // As the plain search: distance / (V + speed bound), per scenario.
-    const Vec2 goal = grid.position(grid.goal());
+    // As the plain search: the graph bound of bounds.hpp, per scenario.
     options.lower_bounds.resize(grid.node_count() * K);
+    const double reach = grid.config().spacing * grid.config().sectors;
     for (std::size_t k = 0; k < K; ++k) {
-      const double fastest = mission_.vehicle.speed + planners_[k]->field().speed_bound(mission_.region);
-      for (NodeId v = 0; v < grid.node_count(); ++v) {
-        options.lower_bounds[static_cast<std::size_t>(v) * K + k] = norm(goal - grid.position(v)) / fastest;
-      }
+      const SpeedTiles tiles(planners_[k]->field(), mission_.region, reach);
+      const std::vector<double> bound = graph_lower_bounds(grid, tiles, mission_.vehicle.speed);
+      for (NodeId v = 0; v < grid.node_count(); ++v) options.lower_bounds[static_cast<std::size_t>(v) * K + k] = bound[v];
     }
   }
 
