@@ -12,8 +12,9 @@ The baseline is built from `git archive` of the commit into a temporary folder
 (release preset, only the auvplan program); the current tree in build/ci (the
 ci preset: release with warnings as errors, the same code). The baseline has no refinement: the current build runs with
 --refine off, so both compare the graph search. Times are the JSON summary's
-search_seconds (the median of --repeats runs); arrival times must agree to 1e-6
-relative. Prints a table and writes out/bench/compare_baseline.csv.
+search_seconds (wall, the median of --repeats runs), beside the process's CPU
+seconds (steadier on a shared machine; for MPI the master's only); the
+arrival times' relative difference is printed. Prints a table and writes out/bench/compare_baseline.csv.
 
 Usage: bench/compare_baseline.py [--baseline 451813c] [--repeats 3] [--skip-nordic] [--skip-mpi]
        [--nordic-spacing 100] [--keep-baseline DIR]
@@ -70,9 +71,11 @@ def plan_once(cmd, env=None):
 
 
 def plan(cmd, repeats, env=None):
+    """Median search seconds (wall), median process CPU seconds, first run's JSON."""
     runs = [plan_once(cmd, env) for _ in range(repeats)]
     times = [r["stats"]["search_seconds"] for r in runs]
-    return statistics.median(times), runs[0]
+    cpu = [r["stats"].get("cpu_seconds", float("nan")) for r in runs]
+    return statistics.median(times), statistics.median(cpu), runs[0]
 
 
 def main():
@@ -118,19 +121,21 @@ def main():
         rows = []
 
         def compare(case, mission, extra, repeats, env=None, prefix=()):
-            t_old, r_old = plan(list(prefix) + cmd(old, mission, *extra), repeats, env)
-            t_new, r_new = plan(list(prefix) + cmd(new, mission, *extra), repeats, env)
+            t_old, c_old, r_old = plan(list(prefix) + cmd(old, mission, *extra), repeats, env)
+            t_new, c_new, r_new = plan(list(prefix) + cmd(new, mission, *extra), repeats, env)
             a_old, a_new = r_old["arrival_time"], r_new["arrival_time"]
             rel = abs(a_new - a_old) / max(abs(r_old["travel_time"]), 1e-300)
             row = {"case": case, "old_seconds": round(t_old, 4), "new_seconds": round(t_new, 4),
-                   "ratio": round(t_old / t_new, 3), "old_expanded": r_old["stats"]["nodes_expanded"],
+                   "ratio": round(t_old / t_new, 3), "old_cpu_seconds": round(c_old, 4),
+                   "new_cpu_seconds": round(c_new, 4), "cpu_ratio": round(c_old / c_new, 3), "old_expanded": r_old["stats"]["nodes_expanded"],
                    "new_expanded": r_new["stats"]["nodes_expanded"],
                    "old_profile_evaluations": r_old["stats"]["profile_evaluations"],
                    "new_profile_evaluations": r_new["stats"]["profile_evaluations"],
                    "old_steps": r_old["stats"]["integration_steps"], "new_steps": r_new["stats"]["integration_steps"],
                    "grid_nodes": r_new["stats"].get("grid_nodes", ""), "travel_time_rel_diff": f"{rel:.2e}"}
             rows.append(row)
-            print(f"{case:14s} old {t_old:9.3f} s  new {t_new:9.3f} s  ratio {row['ratio']:6.2f}  "
+            print(f"{case:15s} search old {t_old:9.3f} s  new {t_new:9.3f} s  ratio {row['ratio']:6.2f}  "
+                  f"(process CPU old {c_old:8.3f} s  new {c_new:8.3f} s  ratio {row['cpu_ratio']:6.2f})  "
                   f"expanded {row['old_expanded']} -> {row['new_expanded']}  "
                   f"travel time rel. diff {rel:.1e}", flush=True)
             return t_old, t_new

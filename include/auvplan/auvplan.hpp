@@ -2,6 +2,7 @@
 // currents. The umbrella header of the public API.
 #pragma once
 
+#include "auvplan/bounds.hpp"
 #include "auvplan/diagnose.hpp"
 #include "auvplan/error.hpp"
 #include "auvplan/export.hpp"
