@@ -45,12 +45,18 @@ def main():
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--max-seconds", type=float, default=120.0)
     ap.add_argument("--out-dir", default=str(ROOT / "out/bench"))
+    ap.add_argument("--from-csv", help="redraw the figure from an earlier scaling_nordic.csv instead of planning")
     args = ap.parse_args()
     out = Path(args.out_dir)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
+    if args.from_csv:
+        with open(args.from_csv) as f:
+            rows = [{k: (float(v) if k not in ("grid_nodes", "nodes_expanded", "profile_evaluations",
+                                                 "integration_steps") else int(v)) for k, v in r.items()}
+                    for r in csv.DictReader(f)]
     with tempfile.TemporaryDirectory() as tmp:
-        for spacing in [float(s) for s in args.spacings.split(",")]:
+        for spacing in [] if args.from_csv else [float(s) for s in args.spacings.split(",")]:
             mission = Path(tmp) / f"nordic-{spacing:g}.xml"
             mission.write_text(NORDIC.format(spacing=spacing, data=ROOT / "examples/data/Nordic_subset.nc"))
             cmd = [args.binary, "plan", str(mission), "--json", "-q", "--refine", "off",
@@ -78,17 +84,20 @@ def main():
         return
     nodes = [r["grid_nodes"] for r in rows]
     _, b_time = fit(nodes, [r["search_seconds"] for r in rows])
+    _, b_cpu = fit(nodes, [r["cpu_seconds"] for r in rows])
     _, b_eval = fit(nodes, [r["profile_evaluations"] for r in rows])
     _, b_exp = fit(nodes, [r["nodes_expanded"] for r in rows])
-    print(f"fitted exponents (y ~ nodes^b): search time {b_time:.3f}, profile evaluations {b_eval:.3f}, "
+    print(f"fitted exponents (y ~ nodes^b): search time {b_time:.3f}, process CPU time {b_cpu:.3f}, "
+          f"profile evaluations {b_eval:.3f}, "
           f"nodes expanded {b_exp:.3f}")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    ax[0].loglog(nodes, [r["search_seconds"] for r in rows], "o-", label=f"search time (b = {b_time:.2f})")
+    ax[0].loglog(nodes, [r["search_seconds"] for r in rows], "o-", label=f"search time, wall (b = {b_time:.2f})")
+    ax[0].loglog(nodes, [r["cpu_seconds"] for r in rows], "d-", label=f"process CPU time (b = {b_cpu:.2f})")
     ax[0].set_xlabel("grid nodes")
-    ax[0].set_ylabel("search time (s), threads x2")
+    ax[0].set_ylabel("seconds, threads executor x2")
     ax[0].legend()
     ax[1].loglog(nodes, [r["profile_evaluations"] for r in rows], "s-", label=f"profile evaluations (b = {b_eval:.2f})")
     ax[1].loglog(nodes, [r["nodes_expanded"] for r in rows], "^-", label=f"nodes expanded (b = {b_exp:.2f})")
