@@ -25,6 +25,8 @@ set(AUVPLAN_TEST_SOURCES
   test_diagnose.cpp
   test_scenarios.cpp
   test_refine.cpp
+  test_regression.cpp
+  test_bounds.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "auvplan/error.hpp"
 #include "auvplan/traverse.hpp"
@@ -68,6 +69,28 @@ constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -
                  e6 = 22.0 / 525, e7 = -1.0 / 40;
 }  // namespace dp
 
+// What a band's mean current depends on: two bands with equal signatures have
+// bit-identical band means at every point and time. The jet's depth enters
+// only through the surface layer's band weight; the uniform and shear fields
+// do not depend on depth; any other field through the band itself.
+struct BandSignature {
+  double first;
+  double second;
+  friend bool operator==(const BandSignature&, const BandSignature&) = default;
+};
+template <class Field>
+BandSignature band_signature(const Field& field, double top, double bottom) noexcept {
+  if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
+    return {field::surface_layer_band_weight(top, bottom, field.parameters().z_surface), 0.0};
+  } else if constexpr (std::is_same_v<Field, field::UniformField> || std::is_same_v<Field, field::LinearShearField>) {
+    (void)field;
+    return {0.0, 0.0};
+  } else {
+    (void)field;
+    return {top, bottom};
+  }
+}
+
 // Integrates dt/ds = 1/g along the edge with the embedded Dormand-Prince 5(4)
 // pair and step-size control, one profile at a time. The local error of each
 // step is held below tolerance * h * pace, so the relative error of the travel
@@ -77,8 +100,8 @@ constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -
 // infeasible. `Field` is the concrete model, so band_mean binds statically.
 template <class Field>
 void integrate_edge(const CurrentField& base, const TraverseSettings& settings, Vec2 a, Vec2 b, double t0,
-                    double cutoff, const DiveProfile* profiles, std::size_t count, double* out,
-                    TraverseCounters& counters) {
+                    double cutoff, const DiveProfile* profiles, const Vec2* const* band_tables, std::size_t count,
+                    double* out, TraverseCounters& counters) {
   const Field& field = static_cast<const Field&>(base);
   const Vec2 delta = b - a;
   const double length = norm(delta);
@@ -90,6 +113,15 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
 
   EdgeEnvironment environment;
   if (base.land_sampling_step() > 0.0) environment = sample_environment(base, a, b);
+  // Bands whose band means are identical everywhere (band_signature) have
+  // identical integrations: the first one's result is reused, bit for bit.
+  // Counters count a reused profile as if integrated, so they do not depend
+  // on how an executor splits the profiles of an edge.
+  constexpr std::size_t remembered = 32;
+  BandSignature seen[remembered];
+  std::size_t seen_profile[remembered];
+  std::uint64_t seen_steps[remembered];
+  std::size_t seen_count = 0;
   for (std::size_t p = 0; p < count; ++p) {
     const auto band = clip_to_bottom(profiles[p], environment, settings);
     if (!band) {
@@ -98,11 +130,40 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
     }
     const double top = band->climb_to;
     const double bottom = band->dive_to;
+    const BandSignature signature = band_signature(field, top, bottom);
+    std::size_t same = seen_count;
+    for (std::size_t q = 0; q < seen_count; ++q) {
+      if (seen[q] == signature) {
+        same = q;
+        break;
+      }
+    }
+    if (same < seen_count) {
+      out[p] = out[seen_profile[same]];
+      counters.integration_steps += seen_steps[same];
+      continue;
+    }
+    // A band not clipped by the bottom has its band means tabulated per column.
+    const Vec2* table = nullptr;
+    if constexpr (std::is_same_v<Field, field::NetcdfField>) {
+      if (band_tables != nullptr && top == profiles[p].climb_to && bottom == profiles[p].dive_to) {
+        table = band_tables[p];
+      }
+    } else {
+      (void)band_tables;
+    }
     // Pace dt/ds at arc length s and time t; 0 flags infeasibility (NaN
     // currents, outside the data, compare false and land there too).
     const auto pace = [&](double s, double t) noexcept {
       const double f = s / length;
-      const Vec2 c = field.band_mean(a.x + f * delta.x, a.y + f * delta.y, top, bottom, t);
+      const double x = a.x + f * delta.x;
+      const double y = a.y + f * delta.y;
+      Vec2 c;
+      if constexpr (std::is_same_v<Field, field::NetcdfField>) {
+        c = table != nullptr ? field.band_mean_tabulated(x, y, t, table) : field.band_mean(x, y, top, bottom, t);
+      } else {
+        c = field.band_mean(x, y, top, bottom, t);
+      }
       const GroundSpeed g = ground_speed(c, e, V);
       return g.feasible ? 1.0 / g.value : 0.0;
     };
@@ -176,6 +237,12 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
     }
     counters.integration_steps += attempts;
     out[p] = feasible ? t - t0 : infeasible_time;
+    if (seen_count < remembered) {
+      seen[seen_count] = signature;
+      seen_profile[seen_count] = p;
+      seen_steps[seen_count] = attempts;
+      ++seen_count;
+    }
   }
   counters.profile_evaluations += count;
 }
@@ -209,6 +276,21 @@ EdgeTraverser::EdgeTraverser(std::shared_ptr<const CurrentField> field, std::vec
   if (settings_.max_steps < 1) throw InputError("<integration> max_steps: must be >= 1");
   if (!(settings_.bottom_margin >= 0.0)) throw InputError("<vehicle> bottom_margin: must be >= 0 (m)");
   kernel_ = select_kernel(*field_);
+  if (const auto* nc = dynamic_cast<const field::NetcdfField*>(field_.get())) {
+    // Tabulate the band means of each distinct band, within a memory budget
+    // (64 MiB of tables): beyond it bands are integrated per call as before.
+    constexpr std::size_t budget = std::size_t{64} << 20;
+    const std::size_t bytes = nc->column_count() * sizeof(Vec2);
+    band_table_of_.assign(profiles_.size(), nullptr);
+    auto tables = std::make_shared<std::vector<std::vector<Vec2>>>();
+    tables->reserve(profiles_.size());
+    for (std::size_t p = 0; p < profiles_.size(); ++p) {
+      if ((tables->size() + 1) * bytes > budget) break;
+      tables->push_back(nc->column_band_means(profiles_[p].climb_to, profiles_[p].dive_to));
+      if (!tables->back().empty()) band_table_of_[p] = tables->back().data();
+    }
+    band_tables_ = std::move(tables);
+  }
 }
 
 int EdgeTraverser::steps_for_length(double length) const noexcept {
@@ -218,7 +300,8 @@ int EdgeTraverser::steps_for_length(double length) const noexcept {
 
 void EdgeTraverser::travel_times(Vec2 a, Vec2 b, double t0, std::size_t first, std::span<double> out,
                                  TraverseCounters& counters, double cutoff) const {
-  kernel_(*field_, settings_, a, b, t0, cutoff, profiles_.data() + first, out.size(), out.data(), counters);
+  kernel_(*field_, settings_, a, b, t0, cutoff, profiles_.data() + first,
+          band_table_of_.empty() ? nullptr : band_table_of_.data() + first, out.size(), out.data(), counters);
 }
 
 double EdgeTraverser::travel_time(Vec2 a, Vec2 b, double t0, std::size_t profile,
