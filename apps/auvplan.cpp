@@ -90,12 +90,11 @@ void check_outputs(const std::string& output, const std::vector<std::string>& sp
 
 // Writes -o and every --export of a finished run all or nothing; warnings go to stderr.
 void write_outputs(const std::string& output, const std::string& xml, const PlanResult& result,
-                   const std::vector<std::string>& specs, int max_waypoints) {
+                   const std::vector<std::string>& specs, int max_waypoints, ExportOptions options = {}) {
   OutputTransaction out;
   if (!output.empty()) out.add(output, xml);
   std::vector<std::string> warnings;
   if (result.status == SearchStatus::ok) {
-    ExportOptions options;
     options.max_waypoints = max_waypoints;
     for (const std::string& spec : specs) {
       const ExportRequest r = parse_export_spec(spec);
@@ -270,6 +269,36 @@ void print_scenarios(const PlanResult& result) {
     }
   }
 }
+// The guidance an evaluation flies: --guidance over the mission's element
+// (whose parameters are kept), nullopt for the ideal model.
+std::optional<GuidanceConfig> evaluate_guidance(const Mission& mission, const std::string& option) {
+  GuidanceConfig g = mission.guidance.value_or(GuidanceConfig{});
+  if (!option.empty()) {
+    if (option == "slocum") {
+      g.model = GuidanceModel::slocum;
+    } else if (option != "ideal") {
+      throw InputError("--guidance " + option + ": unknown guidance model (known: slocum ideal)");
+    } else {
+      g.model = GuidanceModel::ideal;
+    }
+  } else if (!mission.guidance) {
+    return std::nullopt;
+  }
+  if (g.model == GuidanceModel::ideal) return std::nullopt;
+  return g;
+}
+
+void print_guided(const Mission& mission, const GuidedFlight& f) {
+  if (!f.reached) {
+    std::cout << "guided (" << to_string(f.model) << "): the goal is not reached (" << f.reason
+              << "): " << f.reason_message << "\n";
+    return;
+  }
+  std::cout << "guided (" << to_string(f.model) << "): travel " << duration_text(mission, f.travel_time) << ", "
+            << f.surfacings.size() << " surfacings, " << duration_text(mission, f.time_at_surface)
+            << " at the surface\n";
+}
+
 int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result, const ExecutorConfig& config,
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
   // The straight line of one forecast says nothing of a route over several.
@@ -279,8 +308,37 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
   result.stats.workers = config.kind == ExecutorKind::serial ? 1 : config.workers;
   result.stats.total_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count();
-  write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
-  if (o.json) {
+  // With <guidance>, the exports write the list chosen for how the glider flies.
+  const Mission& mission = planner.mission();
+  std::optional<FlyableList> flyable;
+  std::optional<GuidedFlight> route_flight;
+  PlanResult exported;
+  ExportOptions export_options;
+  if (result.status == SearchStatus::ok && !result.scenarios && mission.guidance &&
+      mission.guidance->model != GuidanceModel::ideal) {
+    route_flight = fly_plan(planner, result, *mission.guidance);
+    flyable = choose_flyable_list(planner, result, *mission.guidance);
+    EvaluateOptions eo;
+    eo.depart_time = result.depart_time;
+    eo.source = "flyable list";
+    exported = planner.evaluate(flyable->waypoints, eo);
+    export_options.list_when_wpt_dist_m = mission.guidance->waypoint_radius;
+    export_options.guided_model = to_string(mission.guidance->model);
+    for (const WaypointArrival& a : flyable->flight.arrivals) export_options.guided_arrivals.push_back(a.time);
+  }
+  write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), flyable ? exported : result, o.exports,
+                o.max_waypoints, export_options);
+  if (o.json && flyable) {
+    nlohmann::json j = nlohmann::json::parse(
+        guided_result_json(result, flyable->flight, flyable->route, *mission.guidance, candidates, cpu_seconds));
+    j["guidance"]["ideal_travel_time"] = flyable->ideal_travel_time;
+    j["guidance"]["best_travel_time"] = flyable->best_travel_time;
+    j["guidance"]["lists_tried"] = flyable->lists_tried;
+    j["guidance"]["route_travel_time"] =
+        route_flight->reached ? nlohmann::json(route_flight->travel_time) : nlohmann::json();
+    j["guidance"]["route_surfacings"] = route_flight->surfacings.size();
+    std::cout << j.dump(2) << "\n";
+  } else if (o.json) {
     std::cout << result_json(result, candidates, cpu_seconds);
   } else {
     if (result.status == SearchStatus::ok) {
@@ -297,6 +355,15 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
       std::cout << "\n";
     }
     print_straight_line(planner.mission(), result);
+    if (flyable) {
+      std::cout << "export for " << to_string(mission.guidance->model) << " guidance: " << flyable->waypoints.size() - 1
+                << " waypoints; ";
+      print_guided(mission, flyable->flight);
+      if (route_flight->reached) {
+        std::cout << "  (the planned route itself, guided: " << duration_text(mission, route_flight->travel_time)
+                  << ", " << route_flight->surfacings.size() << " surfacings)\n";
+      }
+    }
   }
   return result.status == SearchStatus::ok ? exit_code_ok : exit_code_no_route;
 }
@@ -458,6 +525,7 @@ struct EvaluateCliOptions {
   int max_waypoints = 8;
   bool straight = false;
   bool json = false;
+  std::string guidance;  // slocum | ideal; empty: the mission's <guidance>
 };
 
 int run_evaluate(const EvaluateCliOptions& o) {
@@ -518,14 +586,27 @@ int run_evaluate(const EvaluateCliOptions& o) {
   PlanOptions as_plan;
   as_plan.at = o.at;
   options.depart_time = base_request(planner, as_plan).depart_time;
+  const std::optional<GuidanceConfig> guidance = evaluate_guidance(mission, o.guidance);
+  if (guidance && scenarios) throw InputError("--guidance slocum: not available for missions with <scenarios>");
   const PlanResult result =
       scenarios ? scenarios->evaluate(waypoints, committed, options) : planner.evaluate(waypoints, options);
+  std::optional<GuidedFlight> guided;
+  if (guidance) guided = fly_plan(planner, result, *guidance);
   write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
   if (o.json) {
-    std::cout << result_json(result);
+    std::cout << (guided ? guided_result_json(result, *guided, guided_route(result), *guidance) : result_json(result));
+    if (guided && !guided->reached) return exit_code_no_route;
   } else if (result.status == SearchStatus::ok) {
     print_route_line(mission, result, "route flown");
     print_scenarios(result);
+    if (guided) {
+      print_guided(mission, *guided);
+      if (!guided->reached) return exit_code_no_route;
+    }
+  } else if (guided) {
+    std::cout << "the route cannot be flown by the ideal vehicle (leg " << result.infeasible_legs.front() + 1 << ")\n";
+    print_guided(mission, *guided);
+    return guided->reached ? exit_code_ok : exit_code_no_route;
   } else if (result.scenarios && result.infeasible_legs.empty()) {
     std::cout << "no one profile per leg lets the route be flown in every scenario\n";
   } else {
@@ -534,6 +615,7 @@ int run_evaluate(const EvaluateCliOptions& o) {
     if (!result.reason.empty()) std::cout << " (" << result.reason << "): " << result.reason_message;
     std::cout << "\n";
   }
+  if (guided) return guided->reached ? exit_code_ok : exit_code_no_route;
   return result.status == SearchStatus::ok ? exit_code_ok : exit_code_no_route;
 }
 
@@ -768,6 +850,8 @@ int main(int argc, char** argv) {
                            "mission's time unit");
   evaluate_cmd->add_option("-o,--output", evaluate.output, "Write the evaluated route to this result XML file");
   evaluate_cmd->add_flag("--json", evaluate.json, "Print the JSON summary on stdout");
+  evaluate_cmd->add_option("--guidance", evaluate.guidance,
+                           "Fly the route as a glider's guidance does: slocum | ideal (default: the mission's <guidance>)");
   evaluate_cmd->add_option("--export", evaluate.exports, "FORMAT:PATH or PATH.EXT, repeatable (as for plan)");
   evaluate_cmd->add_option("--max-waypoints", evaluate.max_waypoints, "Most waypoints per Slocum goto file")
       ->check(CLI::Range(1, 1000));

@@ -34,6 +34,7 @@ add_library(auvplan_core STATIC
   io/geo_frame.cpp
   io/route_export.cpp
   io/slocum_format.cpp
+  io/guidance_json.cpp
   io/route_reader.cpp
   io/safe_input.cpp
   io/safe_output.cpp
@@ -43,6 +44,9 @@ add_library(auvplan_core STATIC
   times/time_syntax.cpp
   diagnose/no_route.cpp
   progress/progress.cpp
+  guidance/guided_flight.cpp
+  guidance/mission_guidance.cpp
+  guidance/flyable_list.cpp
 )
 add_library(auvplan::core ALIAS auvplan_core)
 target_include_directories(auvplan_core

@@ -25,6 +25,7 @@ set(AUVPLAN_TEST_SOURCES
   test_diagnose.cpp
   test_scenarios.cpp
   test_refine.cpp
+  test_guidance.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
@@ -53,6 +54,7 @@ add_dependencies(test_route_tools auvplan)
 add_dependencies(test_netcdf_schema auvplan)
 add_dependencies(test_hostile auvplan)
 add_dependencies(test_scenarios auvplan)
+add_dependencies(test_guidance auvplan)
 if(AUVPLAN_WITH_MPI)
   add_dependencies(test_mpi auvplan)
 endif()

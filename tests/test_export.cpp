@@ -204,7 +204,7 @@ TEST(GotoExport, RoundTripInAllFourQuadrants) {
     EXPECT_EQ(text.rfind("behavior_name=goto_list\n", 0), 0u);
     for (const char* arg : {"b_arg: num_legs_to_run(nodim) -2", "b_arg: start_when(enum) 0",
                             "b_arg: list_stop_when(enum) 7", "b_arg: initial_wpt(enum) -2",
-                            "b_arg: num_waypoints(nodim) 5", "b_arg: list_when_wpt_dist(m) 10", "<start:b_arg>",
+                            "b_arg: num_waypoints(nodim) 5", "b_arg: list_when_wpt_dist(m) 100", "<start:b_arg>",
                             "<end:b_arg>", "<start:waypoints>", "<end:waypoints>"}) {
       EXPECT_NE(text.find(arg), std::string::npos) << arg;
     }

@@ -8,6 +8,7 @@
 #include "auvplan/field.hpp"
 #include "auvplan/geometry.hpp"
 #include "auvplan/grid.hpp"
+#include "auvplan/guidance.hpp"
 #include "auvplan/io.hpp"
 #include "auvplan/mission.hpp"
 #include "auvplan/option_values.hpp"

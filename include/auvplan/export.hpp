@@ -28,7 +28,10 @@ enum class ExportFormat { goto_list, yo, kml, geojson, gpx, csv, netcdf };
 struct ExportOptions {
   // goto_list
   int max_waypoints = 8;                // most waypoints per goto_list file; more: several files and a warning
-  double list_when_wpt_dist_m = 10.0;   // list_when_wpt_dist(m): a waypoint counts as reached this close
+  // list_when_wpt_dist(m): a waypoint counts as reached this close. 100 m, not
+  // Slocum's 10 m: a glider navigating by dead reckoning with a lagged current
+  // estimate misses a 10 m circle and turns back for it (docs/guidance.md).
+  double list_when_wpt_dist_m = 100.0;
   int num_legs_to_run = -2;             // -2: traverse the list once; -1: loop forever; N >= 1: N waypoints
   int initial_wpt = -2;                 // -2: closest; -1: one after the last reached; 0..N-1: that one
   double merge_tolerance_deg = 0.5;     // legs whose bearings differ by at most this merge into one waypoint
@@ -42,6 +45,10 @@ struct ExportOptions {
   double yo_bpump_cc = 1000.0;          // |d_bpump_value| = c_bpump_value (cc, the glider clips it)
   // all
   std::string mission_name;             // empty: the result's mission name
+  // goto: the guided arrival at each leg's end (time units, as the result's
+  // times), written beside the planned one; empty: none (docs/guidance.md)
+  std::vector<double> guided_arrivals;
+  std::string guided_model;             // its model's name, e.g. "slocum"
 };
 
 /// One "--export FORMAT:PATH" of the command line.

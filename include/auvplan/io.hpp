@@ -7,6 +7,7 @@
 
 #include "auvplan/field.hpp"
 #include "auvplan/geo.hpp"
+#include "auvplan/guidance.hpp"
 #include "auvplan/planner.hpp"
 
 namespace auvplan {
@@ -30,6 +31,15 @@ void write_file_atomically(const std::string& path, const std::string& content);
 /// time of every process of the run, the energy proxy of the benchmarks.
 [[nodiscard]] std::string result_json(const PlanResult& result, std::span<const DepartureCandidate> departures = {},
                                       double cpu_seconds = -1.0, int indent = 2);
+
+/// result_json plus the flight of the guidance model: "guidance" (model, times,
+/// time at the surface, each waypoint's arrival), "surfacings" (each with its
+/// fix, dead-reckoned position, drift and current estimate) and "track" (the
+/// start and the positions at every surfacing and dive).
+[[nodiscard]] std::string guided_result_json(const PlanResult& result, const GuidedFlight& flight,
+                                             const GuidedRoute& route, const GuidanceConfig& config,
+                                             std::span<const DepartureCandidate> departures = {},
+                                             double cpu_seconds = -1.0, int indent = 2);
 
 /// The profile table as JSON: [{"index", "climb_to", "dive_to"}, ...].
 [[nodiscard]] std::string profiles_json(const std::vector<DiveProfile>& profiles, int indent = 2);

@@ -10,6 +10,7 @@
 #include "auvplan/geo.hpp"
 #include "auvplan/geometry.hpp"
 #include "auvplan/grid.hpp"
+#include "auvplan/guidance.hpp"
 #include "auvplan/profiles.hpp"
 #include "auvplan/search.hpp"
 
@@ -97,6 +98,9 @@ struct Mission {
   std::optional<ScenarioSet> scenarios;  // set when the mission has <scenarios> instead of <current>
   SearchConfig search;
   IntegrationConfig integration;
+  /// <guidance>: how the glider flies the exported waypoints (auvplan/guidance.hpp);
+  /// absent: the ideal model, the planner's own vehicle.
+  std::optional<GuidanceConfig> guidance;
 };
 
 /// Reads and validates a mission file. Throws InputError with a message naming

@@ -279,6 +279,52 @@ void read_dive_profiles(const pugi::xml_node& node, const std::string& source, M
   m.dive_profiles = c;
 }
 
+bool read_bool(const XmlElementReader& r, const char* attribute, bool fallback) {
+  const auto text = r.optional_text(attribute);
+  if (!text) return fallback;
+  if (*text == "true") return true;
+  if (*text == "false") return false;
+  r.fail(attribute, "must be 'true' or 'false'");
+}
+
+// <guidance model="slocum|ideal" surface_interval= surface_time= waypoint_radius=
+//  current_correction= surface_at_waypoints= initial_estimate="none|forecast" band_change_cost=/>
+void read_guidance(const pugi::xml_node& node, const std::string& source, Mission& m) {
+  const XmlElementReader r(node, source);
+  r.reject_unknown_attributes({"model", "surface_interval", "surface_time", "waypoint_radius", "current_correction",
+                               "surface_at_waypoints", "initial_estimate", "band_change_cost"});
+  r.reject_content();
+  GuidanceConfig g;
+  const std::string model = r.optional_text("model").value_or("slocum");
+  if (model == "slocum") {
+    g.model = GuidanceModel::slocum;
+  } else if (model == "ideal") {
+    g.model = GuidanceModel::ideal;
+  } else {
+    r.fail("model", "unknown guidance model (known: slocum ideal)");
+  }
+  g.surface_interval = r.number_or("surface_interval", g.surface_interval);
+  if (!(g.surface_interval > 0.0) || g.surface_interval > 1e9) {
+    r.fail("surface_interval", "must be > 0 and <= 1e9 (time units; s)");
+  }
+  g.surface_time = r.number_or("surface_time", g.surface_time);
+  if (!(g.surface_time >= 0.0) || g.surface_time > 1e9) r.fail("surface_time", "must be >= 0 and <= 1e9 (time units; s)");
+  g.waypoint_radius = r.number_or("waypoint_radius", g.waypoint_radius);
+  if (!(g.waypoint_radius > 0.0) || g.waypoint_radius > max_cartesian_coordinate) {
+    r.fail("waypoint_radius", "must be > 0 (length units; m)");
+  }
+  g.current_correction = read_bool(r, "current_correction", g.current_correction);
+  g.surface_at_waypoints = read_bool(r, "surface_at_waypoints", g.surface_at_waypoints);
+  const std::string initial = r.optional_text("initial_estimate").value_or("none");
+  if (initial != "none" && initial != "forecast") r.fail("initial_estimate", "must be 'none' or 'forecast'");
+  g.initial_estimate_forecast = initial == "forecast";
+  g.band_change_cost = r.number_or("band_change_cost", g.band_change_cost);
+  if (!(g.band_change_cost >= 0.0) || g.band_change_cost > 1e9) {
+    r.fail("band_change_cost", "must be >= 0 and <= 1e9 (time units; s)");
+  }
+  m.guidance = g;
+}
+
 // The search settles each grid vertex once and costs every edge out of it for
 // every profile: this bound on (edge, profile) evaluations keeps a plan in
 // minutes and is refused up front rather than run away.
@@ -320,7 +366,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   for (const pugi::xml_node& child : root.children()) {
     if (child.type() != pugi::node_element) continue;
     static const char* known[] = {"region", "start", "goal", "grid", "vehicle", "dive_profiles",
-                                  "current", "scenarios", "search", "integration"};
+                                  "current", "scenarios", "search", "integration", "guidance"};
     bool found = false;
     for (const char* k : known) found = found || std::string(child.name()) == k;
     if (!found) throw InputError(source + ": <" + std::string(child.name()) + ">: unknown element in <mission>");
@@ -441,6 +487,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
       integration.fail("tolerance", "must be >= 1e-12 (below, rounding errors dominate and steps shrink without end)");
     }
   }
+  if (root.child("guidance")) read_guidance(required_child(root, "guidance", source), source, m);
   check_search_effort(m, grid);
   return m;
 }

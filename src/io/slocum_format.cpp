@@ -380,7 +380,12 @@ std::vector<OutputFile> goto_list_files(const PlanResult& result, const std::str
     for (int k = lo; k < hi; ++k) {
       const GotoWaypoint& w = wps[static_cast<std::size_t>(k)];
       const int yo = depth_index(depths, w.depths);
-      s << slocum_pair(w.position) << "  # " << k + 1 << ": arrive " << utc(result, w.arrive) << ", "
+      std::string guided;
+      const auto end = static_cast<std::size_t>(w.last_leg);
+      if (end < options.guided_arrivals.size() && std::isfinite(options.guided_arrivals[end])) {
+        guided = " (" + options.guided_model + " guidance: " + utc(result, options.guided_arrivals[end]) + ")";
+      }
+      s << slocum_pair(w.position) << "  # " << k + 1 << ": arrive " << utc(result, w.arrive) << guided << ", "
         << yo_name(options, yo) << " (climb " << depth_text(w.depths.climb_to) << " m, dive "
         << depth_text(w.depths.dive_to) << " m), legs " << legs_text(w.first_leg, w.last_leg) << "\n";
     }
