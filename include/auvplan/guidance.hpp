@@ -91,6 +91,7 @@ struct GuidedFlight {
   std::vector<WaypointArrival> arrivals;     // one per waypoint after the first
   std::size_t band_changes = 0;
   std::size_t steps = 0;     // integration steps taken (for the benchmark)
+  double seconds = 0.0;      // wall time of the simulation (s)
 };
 
 /// Simulates a Slocum flying `route` from route.waypoints[0] at `depart`
@@ -129,8 +130,10 @@ struct FlyableList {
 };
 
 /// Tries the planned route, lists of as few as one leg along it (legs no
-/// shorter than half a surface interval at the vehicle's speed) and aim points
-/// moved across and along their chords, each flown by fly_guided; returns the
+/// shorter than half a surface interval at the vehicle's speed), lists of the
+/// route's positions every 0.5 .. 0.95 surface intervals of its flight, and aim
+/// points moved across and along their chords, each flown by fly_guided (at
+/// most 800 lists in all); returns the
 /// list with the fewest waypoints whose guided time is within 1 % of the best
 /// found. `plan` must have a route.
 [[nodiscard]] FlyableList choose_flyable_list(const Planner& planner, const PlanResult& plan,

@@ -14,8 +14,14 @@ constexpr double keep_within = 0.01;
 // Aim-point search: moves tried per waypoint, as fractions of the route length.
 constexpr double first_move = 1.0 / 32.0;
 constexpr int move_levels = 3;
-constexpr int sweeps = 2;
+constexpr int sweeps = 3;
 constexpr std::size_t most_lists_refined = 3;
+// Most lists flown in all (each is an ideal evaluation plus a guided flight).
+constexpr std::size_t most_lists = 800;
+// Waypoints where the ideal vehicle is after these fractions of a surface
+// interval: each leg then takes about one segment, so the glider surfaces at
+// its waypoints and seldom between them.
+constexpr double schedule_fractions[] = {0.95, 0.9, 0.8, 0.7, 0.6, 0.5};
 
 struct Candidate {
   std::vector<Vec2> waypoints;
@@ -38,6 +44,25 @@ std::vector<Vec2> resample(const std::vector<Vec2>& path, std::size_t legs) {
     out.push_back(path[j - 1] + f * (path[j] - path[j - 1]));
   }
   out.push_back(path.back());
+  return out;
+}
+
+// The planned route's positions every `interval` of its (ideal) flight time.
+std::vector<Vec2> on_schedule(const PlanResult& plan, double interval) {
+  std::vector<Vec2> out{plan.legs.front().from};
+  double next = plan.depart_time + interval;
+  for (const Leg& leg : plan.legs) {
+    while (next < leg.arrive && leg.arrive - leg.depart > 0.0) {
+      const double f = std::max(0.0, (next - leg.depart) / (leg.arrive - leg.depart));
+      out.push_back(leg.from + f * (leg.to - leg.from));
+      next += interval;
+    }
+  }
+  // A last leg much shorter than the others is merged into the one before.
+  if (out.size() > 1 && norm(plan.legs.back().to - out.back()) < 0.25 * norm(out.back() - out[out.size() - 2])) {
+    out.pop_back();
+  }
+  out.push_back(plan.legs.back().to);
   return out;
 }
 
@@ -77,6 +102,7 @@ class Chooser {
           const Vec2 along = (1.0 / n) * chord;
           const Vec2 across{-along.y, along.x};
           for (const Vec2 dir : {across, -1.0 * across, along, -1.0 * along}) {
+            if (tried_ >= most_lists) return best;
             std::vector<Vec2> w = best.waypoints;
             w[k] = w[k] + step * dir;
             std::optional<Candidate> c = fly(w);
@@ -116,6 +142,10 @@ FlyableList choose_flyable_list(const Planner& planner, const PlanResult& plan, 
   const auto most_legs = static_cast<std::size_t>(std::clamp(std::floor(length / min_leg), 1.0, 64.0));
   for (std::size_t legs = 1; legs <= most_legs; ++legs) {
     if (std::optional<Candidate> c = chooser.fly(resample(path, legs))) candidates.push_back(std::move(*c));
+  }
+  for (const double fraction : schedule_fractions) {
+    const std::vector<Vec2> w = on_schedule(plan, fraction * config.surface_interval);
+    if (std::optional<Candidate> c = chooser.fly(w)) candidates.push_back(std::move(*c));
   }
   if (candidates.empty()) throw InputError("flyable list: no waypoint list along the route is admissible");
   // Aim points of the most promising lists.

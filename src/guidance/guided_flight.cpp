@@ -1,5 +1,6 @@
 // The Slocum guidance simulation (include/auvplan/guidance.hpp, docs/guidance.md).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -281,9 +282,12 @@ const char* to_string(GuidanceModel model) noexcept {
 
 GuidedFlight fly_guided(const CurrentField& field, const GuidanceConfig& config, const GuidedRoute& route,
                         double depart, const GuidanceLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
   check_inputs(config, route, limits);
   Flight flight(field, config, route, depart, limits);
-  return flight.run();
+  GuidedFlight f = flight.run();
+  f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return f;
 }
 
 }  // namespace auvplan

@@ -70,6 +70,8 @@ std::string guided_result_json(const PlanResult& result, const GuidedFlight& fli
                    {"time_at_surface", flight.time_at_surface},
                    {"surfacings", flight.surfacings.size()},
                    {"band_changes", flight.band_changes},
+                   {"steps", flight.steps},
+                   {"seconds", flight.seconds},
                    {"surface_interval", config.surface_interval},
                    {"surface_time", config.surface_time},
                    {"waypoint_radius", config.waypoint_radius},
