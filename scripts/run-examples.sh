@@ -26,6 +26,8 @@
 #   out/NAME/summary.json    its JSON summary (auvplan plan --json)
 #   out/NAME/straight.xml    the straight line (auvplan evaluate --straight -o)
 #   out/NAME/straight.json   its JSON summary
+#   out/NAME/guided.json     lon/lat missions: the route flown by the Slocum guidance
+#                            model (auvplan evaluate --guidance slocum --json; docs/guidance.md)
 #   out/NAME/exports/        lon/lat missions: route.kml, route.geojson, route.gpx,
 #                            Slocum goto_lNN.ma and yoNN.ma files, dive_plan.txt/.csv
 #   out/NAME/fields/         field samples (auvplan sample) and the lists used
@@ -182,6 +184,16 @@ run_example() {  # NAME
       > "$fields_dir/figures.txt" || return 1
   local pngs
   mapfile -t pngs < "$fields_dir/figures.txt"
+  if [ "$geodetic" = 1 ]; then
+    # The route as a Slocum flies it (docs/guidance.md); exit 3: the goal not reached, still drawn.
+    echo "== $name: the route flown by the Slocum guidance model"
+    local guided_status=0
+    "$auvplan" evaluate "$mission" "$out_dir/result.xml" --guidance slocum --json \
+        > "$out_dir/guided.json" || guided_status=$?
+    if [ "$guided_status" != 0 ] && [ "$guided_status" != 3 ]; then return 1; fi
+    MPLBACKEND=Agg "$python" tools/plot_guided.py "$out_dir/guided.json" "$out_dir/guided.png" > /dev/null || return 1
+    pngs+=("$out_dir/guided.png")
+  fi
   summary+=("$name ($((SECONDS - t0)) s):")
   summary+=("  route:         $(describe "$out_dir/summary.json")")
   summary+=("  straight line: $straight_text")
