@@ -463,4 +463,49 @@ TEST(GuidanceMission, PlanChoosesAFlyableList) {
   EXPECT_EQ(list.waypoints.back(), m.goal);
 }
 
+TEST(GuidanceMission, ProfileSpeedsReachSearchGuidanceAndBounds) {
+  // Still water, two bands: the deep one is the faster (0.4 against 0.3).
+  const std::string profiles = R"(<dive_profiles z_min="0" z_max="200" z_climb_to_max="0" z_min_range="100"
+      n_climb_to_levels="1" n_dive_to_levels="2"/>)";
+  const auto mission = [&](const std::string& speeds) {
+    std::string xml = metric_mission(profiles);
+    const std::string from = R"(<current model="uniform" u="0.05" v="0.05"/>)";
+    xml.replace(xml.find(from), from.size(), R"(<current model="uniform"/>)");
+    const std::string vehicle = R"(<vehicle speed="0.3"/>)";
+    xml.replace(xml.find(vehicle), vehicle.size(), R"(<vehicle speed="0.3" )" + speeds + "/>");
+    return xml;
+  };
+  const Mission m = parse_mission(mission(R"(profile_speeds="0.4 0.3")"), "m");
+  ASSERT_EQ(m.vehicle.profile_speeds.size(), 2u);
+  EXPECT_EQ(fastest_speed(m.vehicle), 0.4);
+  const Planner planner(m);
+  ASSERT_EQ(planner.profiles().size(), 2u);
+  EXPECT_EQ(planner.profiles()[0].speed, 0.4);
+  PlanRequest request;
+  request.refine = false;
+  const PlanResult plan = planner.plan(request);
+  ASSERT_EQ(plan.status, SearchStatus::ok);
+  // The straight 30 km at the fast profile's speed (A* with the fastest speed stays exact).
+  EXPECT_NEAR(plan.travel_time, 30000.0 / 0.4, 1e-6 * plan.travel_time);
+  for (const Leg& leg : plan.legs) EXPECT_EQ(leg.profile, 0);
+  GuidanceConfig c;
+  c.model = GuidanceModel::slocum;
+  const GuidedRoute route = guided_route(plan);
+  ASSERT_EQ(route.speeds.size(), plan.legs.size());
+  const GuidedFlight f = fly_plan(planner, plan, c);
+  ASSERT_TRUE(f.reached);
+  EXPECT_LT(f.travel_time, 30000.0 / 0.3);  // flown at 0.4, surfacings and all
+  // One speed per profile, each a speed.
+  for (const std::string bad : {R"(profile_speeds="0.4")", R"(profile_speeds="0.4 0")", R"(profile_speeds="0.4 fast")",
+                                R"(profile_speeds="")"}) {
+    SCOPED_TRACE(bad);
+    try {
+      (void)parse_mission(mission(bad), "bad.xml");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("profile_speeds"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace

@@ -50,7 +50,7 @@ struct GuidanceConfig {
 struct GuidedRoute {
   std::vector<Vec2> waypoints;     // frame coordinates, at least 2
   std::vector<DiveProfile> bands;  // waypoints.size() - 1 entries (m)
-  std::vector<double> speeds;      // per leg, speed through water; empty: GuidanceLimits::vehicle_speed
+  std::vector<double> speeds;      // per leg, speed through water; empty or 0: GuidanceLimits::vehicle_speed
 };
 
 /// The world the glider flies in.

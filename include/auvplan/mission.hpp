@@ -19,7 +19,14 @@ namespace auvplan {
 struct VehicleConfig {
   double speed = 0.0;          // horizontal speed through water (length units/time; m/s for real missions), > 0
   double bottom_margin = 0.0;  // least clearance kept above the sea floor (m), >= 0
+  /// Speed through water per dive profile, in the profile table's order (same
+  /// units as speed); empty: `speed` on every profile.
+  std::vector<double> profile_speeds;
 };
+
+/// The fastest speed through water of any profile (length units/time): what
+/// admissible lower bounds on travel time must use.
+[[nodiscard]] double fastest_speed(const VehicleConfig& vehicle) noexcept;
 
 /// The geographic side of a geodetic mission (region, start and goal given in
 /// longitude/latitude, start time in UTC). The planning frame is the

@@ -9,6 +9,9 @@ namespace auvplan {
 struct DiveProfile {
   double climb_to = 0.0;  // shallowest depth of the yo-yo (m)
   double dive_to = 0.0;   // deepest depth of the yo-yo (m)
+  /// Speed through the water on this profile (length units/time; m/s); 0: the
+  /// vehicle's speed (<vehicle profile_speeds>, docs/mission-format.md).
+  double speed = 0.0;
 };
 
 /// Parameters of Table I. Valid when: z_min >= 0, z_min < z_max,

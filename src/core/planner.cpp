@@ -97,9 +97,23 @@ Leg make_leg(const EdgeTraverser& traverser, Vec2 from, Vec2 to, double depart, 
 }
 
 std::vector<DiveProfile> mission_profiles(const Mission& mission, const CurrentField& field) {
-  if (mission.dive_profiles) return make_dive_profiles(*mission.dive_profiles);
-  const DepthRange depths = field.depth_range();
-  return {DiveProfile{depths.top, depths.bottom}};
+  std::vector<DiveProfile> profiles;
+  if (mission.dive_profiles) {
+    profiles = make_dive_profiles(*mission.dive_profiles);
+  } else {
+    const DepthRange depths = field.depth_range();
+    profiles = {DiveProfile{depths.top, depths.bottom}};
+  }
+  // The reader checked that there is one speed per profile.
+  const std::vector<double>& speeds = mission.vehicle.profile_speeds;
+  for (std::size_t p = 0; p < profiles.size() && p < speeds.size(); ++p) profiles[p].speed = speeds[p];
+  return profiles;
+}
+
+double fastest_speed(const VehicleConfig& vehicle) noexcept {
+  double v = vehicle.speed;
+  for (const double s : vehicle.profile_speeds) v = std::max(v, s);
+  return v;
 }
 
 Planner::Planner(Mission mission) : mission_(std::move(mission)) {
@@ -145,7 +159,7 @@ PlanResult Planner::plan(const PlanRequest& request) const {
 
   std::vector<double> bounds;
   if (mission_.search.algorithm == SearchAlgorithm::astar) {
-    bounds = lower_bounds(*grid, *field_, mission_.region, mission_.vehicle.speed);
+    bounds = lower_bounds(*grid, *field_, mission_.region, fastest_speed(mission_.vehicle));
   }
 
   std::unique_ptr<EdgeCostExecutor> own_executor;

@@ -153,7 +153,7 @@ ProfileWalk furthest_walk(const Planner& planner, Vec2 a, Vec2 b, double t,
 }
 
 double speed_bound(const Planner& planner) {
-  return planner.traverser().settings().vehicle_speed + planner.field().speed_bound(planner.mission().region);
+  return fastest_speed(planner.mission().vehicle) + planner.field().speed_bound(planner.mission().region);
 }
 
 NoRouteDiagnosis forecast_ends(const Planner& planner, double earliest, double end, const std::string& detail) {

@@ -109,7 +109,7 @@ class Flight {
 
  private:
   [[nodiscard]] double speed_of(std::size_t leg) const {
-    return route_.speeds.empty() ? limits_.vehicle_speed : route_.speeds[leg];
+    return route_.speeds.empty() || !(route_.speeds[leg] > 0.0) ? limits_.vehicle_speed : route_.speeds[leg];
   }
   [[nodiscard]] std::size_t last() const { return route_.waypoints.size() - 1; }
 
@@ -259,9 +259,9 @@ void check_inputs(const GuidanceConfig& c, const GuidedRoute& route, const Guida
   if (route.bands.size() != route.waypoints.size() - 1) bad("one band per leg is needed");
   if (!route.speeds.empty() && route.speeds.size() != route.bands.size()) bad("one speed per leg is needed");
   for (const double v : route.speeds) {
-    if (!(v > 0.0) || !std::isfinite(v)) bad("leg speeds must be > 0");
+    if (!(v >= 0.0) || !std::isfinite(v)) bad("leg speeds must be >= 0 (0: the vehicle's speed)");
   }
-  if (route.speeds.empty() && (!(limits.vehicle_speed > 0.0) || !std::isfinite(limits.vehicle_speed))) {
+  if (!(limits.vehicle_speed > 0.0) || !std::isfinite(limits.vehicle_speed)) {
     bad("the vehicle speed must be > 0");
   }
   if (!(c.surface_interval > 0.0) || !std::isfinite(c.surface_interval)) bad("surface_interval must be > 0");

@@ -10,7 +10,14 @@ namespace auvplan {
 GuidedRoute guided_route(const PlanResult& result) {
   GuidedRoute route;
   route.waypoints = route_positions(result);
+  // Per-profile speeds (0: the vehicle's), as the legs were planned.
+  bool any_speed = false;
+  for (const DiveProfile& p : result.profiles) any_speed = any_speed || p.speed > 0.0;
   for (const Leg& leg : result.legs) {
+    if (any_speed) {
+      const bool known = leg.profile >= 0 && static_cast<std::size_t>(leg.profile) < result.profiles.size();
+      route.speeds.push_back(known ? result.profiles[static_cast<std::size_t>(leg.profile)].speed : 0.0);
+    }
     // A leg no profile could fly (evaluations) is given the first band: the
     // glider is told something, and the flight says what happens.
     if (leg.profile < 0 && !result.profiles.empty()) {
@@ -33,7 +40,7 @@ GuidanceLimits mission_limits(const Planner& planner, const GuidedRoute& route, 
     double length = 0.0;
     for (std::size_t i = 1; i < route.waypoints.size(); ++i) length += norm(route.waypoints[i] - route.waypoints[i - 1]);
     double slowest = limits.vehicle_speed;
-    for (const double v : route.speeds) slowest = std::min(slowest, v);
+    for (const double v : route.speeds) slowest = v > 0.0 ? std::min(slowest, v) : slowest;
     limits.time_limit = depart + 50.0 * (length / slowest + config.surface_interval);
   }
   return limits;

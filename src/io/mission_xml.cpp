@@ -423,7 +423,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   if (vertices > max_grid_vertices) grid.fail("spacing", "gives more than 4e6 grid vertices");
 
   const XmlElementReader vehicle(required_child(root, "vehicle", source), source);
-  vehicle.reject_unknown_attributes({"speed", "bottom_margin"});
+  vehicle.reject_unknown_attributes({"speed", "bottom_margin", "profile_speeds"});
   vehicle.reject_content();
   m.vehicle.speed = vehicle.required_number("speed");
   if (!(m.vehicle.speed > 0.0)) vehicle.fail("speed", "must be > 0 (length units per time unit; m/s)");
@@ -431,8 +431,28 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   m.vehicle.bottom_margin = vehicle.number_or("bottom_margin", 0.0);
   if (m.vehicle.bottom_margin < 0.0) vehicle.fail("bottom_margin", "must be >= 0 (m)");
   if (m.vehicle.bottom_margin > 11000.0) vehicle.fail("bottom_margin", "must be <= 11000 (m)");
+  if (const auto speeds = vehicle.optional_text("profile_speeds")) {
+    std::istringstream words(*speeds);
+    std::string word;
+    while (words >> word) {
+      const auto v = io::parse_finite_number(word);
+      if (!v || !(*v > 0.0) || *v > max_vehicle_speed) {
+        vehicle.fail("profile_speeds", "'" + word + "' is not a speed > 0 and <= 1e6 (length units per time unit; m/s)");
+      }
+      m.vehicle.profile_speeds.push_back(*v);
+    }
+    if (m.vehicle.profile_speeds.empty()) vehicle.fail("profile_speeds", "needs one speed per dive profile");
+  }
 
   if (root.child("dive_profiles")) read_dive_profiles(required_child(root, "dive_profiles", source), source, m);
+  if (!m.vehicle.profile_speeds.empty()) {
+    const std::size_t profiles = m.dive_profiles ? make_dive_profiles(*m.dive_profiles).size() : 1;
+    if (m.vehicle.profile_speeds.size() != profiles) {
+      vehicle.fail("profile_speeds", "gives " + std::to_string(m.vehicle.profile_speeds.size()) +
+                                         " speeds for " + std::to_string(profiles) +
+                                         " dive profiles (one per profile, in the order of `auvplan profiles`)");
+    }
+  }
   if (root.child("scenarios")) {
     if (root.child("current")) {
       throw InputError(source + ": <mission>: give either <current> or <scenarios>, not both");

@@ -126,7 +126,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     const Vec2 goal = grid.position(grid.goal());
     options.lower_bounds.resize(grid.node_count() * K);
     for (std::size_t k = 0; k < K; ++k) {
-      const double fastest = mission_.vehicle.speed + planners_[k]->field().speed_bound(mission_.region);
+      const double fastest = fastest_speed(mission_.vehicle) + planners_[k]->field().speed_bound(mission_.region);
       for (NodeId v = 0; v < grid.node_count(); ++v) {
         options.lower_bounds[static_cast<std::size_t>(v) * K + k] = norm(goal - grid.position(v)) / fastest;
       }

@@ -83,7 +83,6 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   const Vec2 delta = b - a;
   const double length = norm(delta);
   const Vec2 e = (1.0 / length) * delta;
-  const double V = settings.vehicle_speed;
   const double tolerance = settings.tolerance;
   const double h_max = std::min(settings.max_step, length);
   const double h_min = 1e-7 * length;
@@ -96,6 +95,8 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       out[p] = infeasible_time;
       continue;
     }
+    // Once per (edge, profile): the profile's own speed through the water, if it has one.
+    const double V = profiles[p].speed > 0.0 ? profiles[p].speed : settings.vehicle_speed;
     const double top = band->climb_to;
     const double bottom = band->dive_to;
     // Pace dt/ds at arc length s and time t; 0 flags infeasibility (NaN
@@ -256,7 +257,7 @@ EdgeKinematics EdgeTraverser::kinematics(Vec2 a, Vec2 b, Vec2 p, double t, std::
   const DiveProfile band = band_on_edge(a, b, profile).value_or(profiles_.at(profile));
   EdgeKinematics k;
   k.current = field_->band_mean(p.x, p.y, band.climb_to, band.dive_to, t);
-  const GroundSpeed g = ground_speed(k.current, e, settings_.vehicle_speed);
+  const GroundSpeed g = ground_speed(k.current, e, band.speed > 0.0 ? band.speed : settings_.vehicle_speed);
   k.ground_speed = g.feasible ? g.value : 0.0;
   const Vec2 through_water = (k.ground_speed * e) - k.current;
   double heading = std::atan2(through_water.x, through_water.y) * 180.0 / std::numbers::pi;
