@@ -356,7 +356,7 @@ const std::vector<BadCase>& bad_cases() {
       {"current-z-surface-negative.xml", {"<current>", "parameter 'z_surface'", "has value -15;", "must be > 0"}},
       {"current-depth-max-zero.xml", {"<current>", "parameter 'depth_max'", "has value 0;", "must be > 0"}},
       {"unknown-element.xml", {"<obstacle>: unknown element in <mission>"}},
-      {"unknown-attribute.xml", {"<vehicle sped=\"0.5\">", "unknown attribute (known: speed bottom_margin)"}},
+      {"unknown-attribute.xml", {"<vehicle sped=\"0.5\">", "unknown attribute (known: speed bottom_margin profile_speeds)"}},
       {"unknown-mission-attribute.xml", {"<mission author=\"me\">", "unknown attribute (known: name)"}},
       {"search-bad-algorithm.xml", {"<search algorithm=\"bfs\">", "must be 'astar' or 'dijkstra'"}},
       {"integration-max-step-negative.xml", {"<integration max_step=\"-0.1\">", "must be > 0"}},

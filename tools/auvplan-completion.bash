@@ -24,7 +24,7 @@ _auvplan() {
                    --lookahead-mode --idle --depart-window --worker-timeout --from --at --current -q --quiet
                    --progress --spacing --sectors --refine --max-labels --scenario --export --max-waypoints
                    --help" ;;
-    evaluate) options="--straight --profile --at -o --output --json --export --max-waypoints --help" ;;
+    evaluate) options="--straight --profile --at --guidance -o --output --json --export --max-waypoints --help" ;;
     export) options="--max-waypoints --help" ;;
     field) options="--variable --json --help" ;;
     profiles) options="--json --help" ;;
