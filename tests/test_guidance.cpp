@@ -463,6 +463,51 @@ TEST(GuidanceMission, PlanChoosesAFlyableList) {
   EXPECT_EQ(list.waypoints.back(), m.goal);
 }
 
+TEST(GuidanceMission, LofotenExportIsTheFlyableListWithTheModelsRadius) {
+  // The Lofoten example with <guidance waypoint_radius="150">: the goto export
+  // writes the chosen list, list_when_wpt_dist 150 and each guided arrival.
+  const auvplan::testing::TempDir dir;
+  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
+  const std::string data = R"(path="data/)";
+  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
+  xml.replace(xml.find("</mission>"), 10, R"(<guidance waypoint_radius="150"/></mission>)");
+  const std::string mission = dir.file("lofoten.xml");
+  {
+    std::ofstream out(mission);
+    out << xml;
+  }
+  const auto r = auvplan::testing::run_cli(
+      {"plan", mission, "--quiet", "--json", "--max-waypoints", "40", "--export", "goto:" + dir.folder()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& g = j["guidance"];
+  EXPECT_EQ(g["model"], "slocum");
+  EXPECT_TRUE(g["reached"].get<bool>());
+  EXPECT_EQ(g["waypoint_radius"], 150.0);
+  // The list is no slower guided than the planned route guided (it is one of the lists tried).
+  EXPECT_LE(g["travel_time"].get<double>(), 1.01 * g["route_travel_time"].get<double>());
+  const std::string goto_file = auvplan::testing::read_text(dir.file("goto_l10.ma"));
+  EXPECT_NE(goto_file.find("list_when_wpt_dist(m) 150"), std::string::npos) << goto_file;
+  EXPECT_NE(goto_file.find("(slocum guidance: "), std::string::npos) << goto_file;
+  // At most the chosen list's waypoints: goto merges collinear legs of one band, never adds any.
+  std::size_t lines = 0;
+  for (std::size_t at = goto_file.find("(slocum guidance: "); at != std::string::npos;
+       at = goto_file.find("(slocum guidance: ", at + 1)) {
+    ++lines;
+  }
+  EXPECT_GE(lines, 1u);
+  EXPECT_LE(lines, g["waypoints"].size() - 1);
+  // The straight line (start and goal only), guided, is no faster than the export.
+  const std::string line = dir.file("line.csv");
+  {
+    std::ofstream out(line);
+    out << "lon,lat\n13.45,66.95\n13.0,67.2\n";
+  }
+  const auto s = auvplan::testing::run_cli({"evaluate", mission, line, "--json"});
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_LT(g["travel_time"].get<double>(), nlohmann::json::parse(s.out)["guidance"]["travel_time"].get<double>());
+}
+
 TEST(GuidanceMission, ProfileSpeedsReachSearchGuidanceAndBounds) {
   // Still water, two bands: the deep one is the faster (0.4 against 0.3).
   const std::string profiles = R"(<dive_profiles z_min="0" z_max="200" z_climb_to_max="0" z_min_range="100"
