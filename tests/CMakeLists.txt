@@ -27,6 +27,7 @@ set(AUVPLAN_TEST_SOURCES
   test_refine.cpp
   test_regression.cpp
   test_bounds.cpp
+  test_guidance.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
@@ -55,6 +56,7 @@ add_dependencies(test_route_tools auvplan)
 add_dependencies(test_netcdf_schema auvplan)
 add_dependencies(test_hostile auvplan)
 add_dependencies(test_scenarios auvplan)
+add_dependencies(test_guidance auvplan)
 if(AUVPLAN_WITH_MPI)
   add_dependencies(test_mpi auvplan)
 endif()

@@ -10,6 +10,7 @@
 #include "auvplan/geo.hpp"
 #include "auvplan/geometry.hpp"
 #include "auvplan/grid.hpp"
+#include "auvplan/guidance.hpp"
 #include "auvplan/profiles.hpp"
 #include "auvplan/search.hpp"
 
@@ -18,7 +19,14 @@ namespace auvplan {
 struct VehicleConfig {
   double speed = 0.0;          // horizontal speed through water (length units/time; m/s for real missions), > 0
   double bottom_margin = 0.0;  // least clearance kept above the sea floor (m), >= 0
+  /// Speed through water per dive profile, in the profile table's order (same
+  /// units as speed); empty: `speed` on every profile.
+  std::vector<double> profile_speeds;
 };
+
+/// The fastest speed through water of any profile (length units/time): what
+/// admissible lower bounds on travel time must use.
+[[nodiscard]] double fastest_speed(const VehicleConfig& vehicle) noexcept;
 
 /// The geographic side of a geodetic mission (region, start and goal given in
 /// longitude/latitude, start time in UTC). The planning frame is the
@@ -97,6 +105,9 @@ struct Mission {
   std::optional<ScenarioSet> scenarios;  // set when the mission has <scenarios> instead of <current>
   SearchConfig search;
   IntegrationConfig integration;
+  /// <guidance>: how the glider flies the exported waypoints (auvplan/guidance.hpp);
+  /// absent: the ideal model, the planner's own vehicle.
+  std::optional<GuidanceConfig> guidance;
 };
 
 /// Reads and validates a mission file. Throws InputError with a message naming

@@ -128,7 +128,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     const double reach = grid.config().spacing * grid.config().sectors;
     for (std::size_t k = 0; k < K; ++k) {
       const SpeedTiles tiles(planners_[k]->field(), mission_.region, reach);
-      const std::vector<double> bound = graph_lower_bounds(grid, tiles, mission_.vehicle.speed);
+      const std::vector<double> bound = graph_lower_bounds(grid, tiles, fastest_speed(mission_.vehicle));
       for (NodeId v = 0; v < grid.node_count(); ++v) options.lower_bounds[static_cast<std::size_t>(v) * K + k] = bound[v];
     }
   }

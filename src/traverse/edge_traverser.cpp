@@ -76,18 +76,19 @@ constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -
 struct BandSignature {
   double first;
   double second;
+  double speed = 0.0;  // the profile's speed through the water: equal bands at other speeds differ
   friend bool operator==(const BandSignature&, const BandSignature&) = default;
 };
 template <class Field>
 BandSignature band_signature(const Field& field, double top, double bottom) noexcept {
   if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
-    return {field::surface_layer_band_weight(top, bottom, field.parameters().z_surface), 0.0};
+    return {field::surface_layer_band_weight(top, bottom, field.parameters().z_surface), 0.0, 0.0};
   } else if constexpr (std::is_same_v<Field, field::UniformField> || std::is_same_v<Field, field::LinearShearField>) {
     (void)field;
-    return {0.0, 0.0};
+    return {0.0, 0.0, 0.0};
   } else {
     (void)field;
-    return {top, bottom};
+    return {top, bottom, 0.0};
   }
 }
 
@@ -106,7 +107,6 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   const Vec2 delta = b - a;
   const double length = norm(delta);
   const Vec2 e = (1.0 / length) * delta;
-  const double V = settings.vehicle_speed;
   const double tolerance = settings.tolerance;
   const double h_max = std::min(settings.max_step, length);
   const double h_min = 1e-7 * length;
@@ -128,9 +128,12 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       out[p] = infeasible_time;
       continue;
     }
+    // Once per (edge, profile): the profile's own speed through the water, if it has one.
+    const double V = profiles[p].speed > 0.0 ? profiles[p].speed : settings.vehicle_speed;
     const double top = band->climb_to;
     const double bottom = band->dive_to;
-    const BandSignature signature = band_signature(field, top, bottom);
+    BandSignature signature = band_signature(field, top, bottom);
+    signature.speed = V;
     std::size_t same = seen_count;
     for (std::size_t q = 0; q < seen_count; ++q) {
       if (seen[q] == signature) {
@@ -339,7 +342,7 @@ EdgeKinematics EdgeTraverser::kinematics(Vec2 a, Vec2 b, Vec2 p, double t, std::
   const DiveProfile band = band_on_edge(a, b, profile).value_or(profiles_.at(profile));
   EdgeKinematics k;
   k.current = field_->band_mean(p.x, p.y, band.climb_to, band.dive_to, t);
-  const GroundSpeed g = ground_speed(k.current, e, settings_.vehicle_speed);
+  const GroundSpeed g = ground_speed(k.current, e, band.speed > 0.0 ? band.speed : settings_.vehicle_speed);
   k.ground_speed = g.feasible ? g.value : 0.0;
   const Vec2 through_water = (k.ground_speed * e) - k.current;
   double heading = std::atan2(through_water.x, through_water.y) * 180.0 / std::numbers::pi;
