@@ -20,7 +20,6 @@
 #include <nlohmann/json.hpp>
 
 #include "auvplan/auvplan.hpp"
-#include "field/netcdf_field.hpp"
 #ifdef AUVPLAN_HAVE_MPI
 #include "auvplan/mpi.hpp"
 #endif
@@ -67,43 +66,12 @@ struct PlanOptions {
   std::string refine;  // "on" | "off"; empty: the mission's <search refine>
 };
 
-// Rejects --export requests the mission cannot satisfy, before anything runs
-// or is written.
-void check_exports(bool geodetic, const std::vector<std::string>& specs) {
-  for (const std::string& spec : specs) {
-    const ExportRequest r = parse_export_spec(spec);
-    if (needs_geodetic(r.format) && !geodetic) {
-      throw InputError("--export " + spec + ": format " + to_string(r.format) +
-                       " needs a geodetic mission (lon/lat); cartesian missions export csv and geojson");
-    }
-  }
-}
-
-// Checks before any work that -o and every --export can be written (exit 4 if not).
-void check_outputs(const std::string& output, const std::vector<std::string>& specs) {
-  if (!output.empty()) check_output_file(output);
-  for (const std::string& spec : specs) {
-    const ExportRequest r = parse_export_spec(spec);
-    check_export_destination(r.format, r.path);
-  }
-}
-
 // Writes -o and every --export of a finished run all or nothing; warnings go to stderr.
-void write_outputs(const std::string& output, const std::string& xml, const PlanResult& result,
-                   const std::vector<std::string>& specs, int max_waypoints) {
-  OutputTransaction out;
-  if (!output.empty()) out.add(output, xml);
-  std::vector<std::string> warnings;
-  if (result.status == SearchStatus::ok) {
-    ExportOptions options;
-    options.max_waypoints = max_waypoints;
-    for (const std::string& spec : specs) {
-      const ExportRequest r = parse_export_spec(spec);
-      add_export(out, result, r.format, r.path, options, &warnings);
-    }
+void write_and_warn(const std::string& output, const std::string& xml, const PlanResult& result,
+                    const std::vector<std::string>& specs, int max_waypoints) {
+  for (const std::string& w : auvplan::write_outputs(output, xml, result, specs, max_waypoints)) {
+    std::cerr << "auvplan: warning: " << w << "\n";
   }
-  (void)out.commit();
-  for (const std::string& w : warnings) std::cerr << "auvplan: warning: " << w << "\n";
 }
 
 // Progress on stderr for searches longer than a second: on a terminal, or
@@ -118,97 +86,29 @@ std::unique_ptr<ProgressReporter> make_progress(const Planner& planner, const Pl
 
 // The replanning start and time of --from/--at, in the mission's frame and time.
 PlanRequest base_request(const Planner& planner, const PlanOptions& o) {
-  const Mission& mission = planner.mission();
-  PlanRequest request;
-  if (!o.from.empty()) {
-    const Vec2 p = parse_option_pair("--from", o.from);
-    if (mission.geodetic) {
-      const GeoPoint g{p.x, p.y};
-      if (!mission.geodetic->contains(g)) throw InputError("--from '" + o.from + "': outside the mission region");
-      request.start = LocalFrame(mission.geodetic->origin.lon, mission.geodetic->origin.lat).to_frame(g);
-    } else {
-      if (!mission.region.contains(p)) throw InputError("--from '" + o.from + "': outside the mission region");
-      request.start = p;
-    }
-    if (*request.start == mission.goal) throw InputError("--from '" + o.from + "': is the goal");
-  }
-  if (!o.at.empty()) {
-    request.depart_time = parse_mission_time(o.at, mission_clock(mission), "--at");
-    check_in_forecast(planner, *request.depart_time, "--at " + o.at);
-  }
-  return request;
+  return replanning_request(planner, o.from, o.at);
 }
 
 ExecutorConfig executor_config(const PlanOptions& o) {
-  ExecutorConfig c;
-  c.kind = parse_executor_kind(o.executor);
-  c.level = parse_parallel_level(o.level);
-  c.idle = parse_idle_policy(o.idle);
-  if (!o.inject_fault.empty()) c.fault = parse_fault_injection(o.inject_fault);
-  c.workers = o.workers > 0 ? o.workers : 1;
-  if (c.kind == ExecutorKind::threads && o.workers == 0) {
-    c.workers = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
-  }
-  c.threads_per_worker = o.threads_per_worker;
-  c.lookahead = o.lookahead;
-  if (!o.lookahead_mode.empty()) c.lookahead_mode = parse_lookahead_mode(o.lookahead_mode);
-  if (c.kind == ExecutorKind::hybrid && o.threads_per_worker <= 1) {
-    c.threads_per_worker = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
-  }
-  if (!(o.worker_timeout_s > 0.0) || !(o.worker_timeout_s <= 604800.0)) {
-    throw InputError("--worker-timeout: must be in (0, 604800] (s)");
-  }
-  c.worker_timeout_s = o.worker_timeout_s;
-  return c;
+  ExecutorOptions e;
+  e.executor = o.executor;
+  e.level = o.level;
+  e.idle = o.idle;
+  e.inject_fault = o.inject_fault;
+  e.workers = o.workers;
+  e.threads_per_worker = o.threads_per_worker;
+  e.lookahead = o.lookahead;
+  e.lookahead_mode = o.lookahead_mode;
+  e.worker_timeout_s = o.worker_timeout_s;
+  return make_executor_config(e);
 }
 
-// Plans the mission, or the best departure of the window, with `executor`
-// running each search; `sweep` runs a whole departure sweep (missions level).
-template <class Sweep>
-PlanResult plan_with(const Planner& planner, const PlanOptions& o, const ExecutorConfig& config,
-                     EdgeCostExecutor* executor, Sweep&& sweep, std::vector<DepartureCandidate>& candidates) {
+// Plans the mission, or the best departure of the window (the library's run_plan).
+PlanRun plan_with(const Planner& planner, const PlanOptions& o, const ExecutorConfig& config,
+                  EdgeCostExecutor* executor, const DepartureSweep& sweep) {
   const PlanRequest base = base_request(planner, o);
   const std::unique_ptr<ProgressReporter> progress = make_progress(planner, o, base.start);
-  if (o.depart_window.empty()) {
-    PlanRequest request = base;
-    request.executor = config.level == ParallelLevel::missions ? nullptr : executor;
-    request.progress = progress.get();
-    return planner.plan(request);
-  }
-  const DepartureWindow window = parse_departure_window(o.depart_window, mission_clock(planner.mission()));
-  check_in_forecast(planner, window.first, "--depart-window " + o.depart_window + ": START");
-  check_in_forecast(planner, window.last, "--depart-window " + o.depart_window + ": END");
-  const std::vector<double> departures = departure_times(window);
-  PlanResult best;
-  if (config.level == ParallelLevel::missions) {
-    candidates = sweep(departures, best, progress.get());
-  } else {
-    for (std::size_t i = 0; i < departures.size(); ++i) {
-      const double t = departures[i];
-      PlanRequest request = base;
-      request.depart_time = t;
-      request.executor = executor;
-      request.explain = false;  // explained below when no departure has a route
-      if (progress) {
-        progress->next_search("departure " + std::to_string(i + 1) + " of " + std::to_string(departures.size()));
-      }
-      request.progress = progress.get();
-      PlanResult r = planner.plan(request);
-      candidates.push_back({t, r.status, r.travel_time});
-      if (r.status == SearchStatus::ok &&
-          (best.status != SearchStatus::ok || r.travel_time < best.travel_time)) {
-        best = std::move(r);
-      }
-    }
-  }
-  if (best.status != SearchStatus::ok) {
-    // No departure has a route: the first one's plan says why.
-    PlanRequest request = base;
-    request.depart_time = departures.front();
-    request.executor = config.level == ParallelLevel::missions ? nullptr : executor;
-    best = planner.plan(request);
-  }
-  return best;
+  return run_plan(planner, base, config, executor, o.depart_window, progress.get(), sweep);
 }
 
 // "29.25 h" for geodetic and netcdf missions (seconds), else the number.
@@ -272,14 +172,9 @@ void print_scenarios(const PlanResult& result) {
 }
 int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result, const ExecutorConfig& config,
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
-  // The straight line of one forecast says nothing of a route over several.
-  if (!result.scenarios) result.straight = fly_straight_line(planner, base_request(planner, o).start, result.depart_time);
-  result.stats.executor = to_string(config.kind);
-  result.stats.level = to_string(config.level);
-  result.stats.workers = config.kind == ExecutorKind::serial ? 1 : config.workers;
-  result.stats.total_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count();
-  write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
+  finish_plan_result(planner, result, base_request(planner, o).start, config,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count());
+  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << result_json(result, candidates, cpu_seconds);
   } else {
@@ -316,18 +211,10 @@ struct SampleOptions {
 };
 
 int run_plan_local(const Planner& planner, const PlanOptions& o, const ExecutorConfig& config) {
-  std::unique_ptr<EdgeCostExecutor> executor = make_local_executor(planner.traverser(), config);
-  std::vector<DepartureCandidate> candidates;
-  PlanResult result = plan_with(
-      planner, o, config, executor.get(),
-      [&](const std::vector<double>& departures, PlanResult& best, SearchProgress* progress) {
-        const int workers = config.kind == ExecutorKind::threads ? config.workers : 1;
-        PlanRequest base = base_request(planner, o);
-        base.progress = progress;
-        return sweep_departures_threads(planner, base, departures, workers, best);
-      },
-      candidates);
-  return report_plan(planner, o, result, config, candidates, process_cpu_seconds());
+  const PlanRequest base = base_request(planner, o);
+  const std::unique_ptr<ProgressReporter> progress = make_progress(planner, o, base.start);
+  PlanRun run = auvplan::run_plan_local(planner, base, config, o.depart_window, progress.get());
+  return report_plan(planner, o, run.result, config, run.candidates, process_cpu_seconds());
 }
 
 #ifdef AUVPLAN_HAVE_MPI
@@ -341,8 +228,7 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
       return exit_code_ok;
     }
     std::unique_ptr<MpiExecutor> executor = make_mpi_executor(session, planner.traverser(), config);
-    std::vector<DepartureCandidate> candidates;
-    PlanResult result = plan_with(
+    PlanRun run = plan_with(
         planner, o, config, executor.get(),
         [&](const std::vector<double>& departures, PlanResult& best, SearchProgress* progress) {
           PlanRequest request = base_request(planner, o);
@@ -353,10 +239,9 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
             best = planner.plan(request);
           }
           return found;
-        },
-        candidates);
+        });
     executor->shutdown();
-    return report_plan(planner, o, result, config, candidates,
+    return report_plan(planner, o, run.result, config, run.candidates,
                        process_cpu_seconds() + executor->worker_cpu_seconds());
   } catch (const Error& e) {
     if (session.is_master()) std::cerr << "auvplan: error: " << e.what() << "\n";
@@ -375,31 +260,9 @@ int run_plan_scenarios(Mission mission, const PlanOptions& o, const ExecutorConf
                      ": missions with <scenarios> run at the expansion level");
   }
   const ScenarioPlanner planner(std::move(mission));
-  const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(planner.traversers(), config);
-  ScenarioRequest request;
-  request.executor = executor.get();
-  request.max_labels_per_node = static_cast<std::size_t>(o.max_labels);
-  request.depart_time = base_request(planner.scenario(0), o).depart_time;
-  std::vector<DepartureCandidate> candidates;
-  PlanResult result;
-  if (o.depart_window.empty()) {
-    result = planner.plan(request);
-  } else {
-    // The objective is an arrival: departures compete on it minus the departure.
-    bool have = false;
-    for (const double t : departure_times(parse_departure_window(o.depart_window, mission_clock(planner.mission())))) {
-      request.depart_time = t;
-      PlanResult r = planner.plan(request);
-      const double travel = r.status == SearchStatus::ok ? r.scenarios->value - t : infeasible_time;
-      candidates.push_back({t, r.status, travel});
-      if (!have || (r.status == SearchStatus::ok &&
-                    (result.status != SearchStatus::ok || travel < result.scenarios->value - result.depart_time))) {
-        result = std::move(r);
-        have = true;
-      }
-    }
-  }
-  return report_plan(planner.scenario(0), o, result, config, candidates, process_cpu_seconds());
+  PlanRun run = auvplan::run_plan_scenarios(planner, config, base_request(planner.scenario(0), o).depart_time,
+                                            o.depart_window, static_cast<std::size_t>(o.max_labels));
+  return report_plan(planner.scenario(0), o, run.result, config, run.candidates, process_cpu_seconds());
 }
 
 int run_plan(int argc, char** argv, const PlanOptions& o) {
@@ -520,7 +383,7 @@ int run_evaluate(const EvaluateCliOptions& o) {
   options.depart_time = base_request(planner, as_plan).depart_time;
   const PlanResult result =
       scenarios ? scenarios->evaluate(waypoints, committed, options) : planner.evaluate(waypoints, options);
-  write_outputs(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
+  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << result_json(result);
   } else if (result.status == SearchStatus::ok) {
@@ -542,37 +405,8 @@ int run_export(const std::string& result_path, const std::vector<std::string>& s
   if (result.status != SearchStatus::ok) throw InputError(result_path + ": the result has no route to export");
   check_exports(result.geo.has_value(), specs);
   check_outputs("", specs);
-  write_outputs("", "", result, specs, max_waypoints);
+  write_and_warn("", "", result, specs, max_waypoints);
   return exit_code_ok;
-}
-
-nlohmann::json description_json(const field::NetcdfDescription& d) {
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
-  nlohmann::json j;
-  j["files"] = d.files;
-  j["variables"] = d.variables;
-  j["grid_type"] = d.grid_type;
-  j["nx"] = d.nx;
-  j["ny"] = d.ny;
-  j["lon_range"] = {number(d.lon_min), number(d.lon_max)};
-  j["lat_range"] = {number(d.lat_min), number(d.lat_max)};
-  j["records"] = d.records;
-  if (d.records > 0) {
-    j["time_begin_utc"] = format_iso8601_utc(d.time_begin_epoch);
-    j["time_end_utc"] = format_iso8601_utc(d.time_end_epoch);
-    j["time_begin_epoch"] = d.time_begin_epoch;
-    j["time_end_epoch"] = d.time_end_epoch;
-  } else {
-    j["time_begin_utc"] = nullptr;
-    j["time_end_utc"] = nullptr;
-  }
-  j["vertical"] = d.vertical;
-  j["levels"] = d.levels;
-  j["land_fraction"] = d.land_fraction;
-  j["surface_speed"] = {{"min", number(d.surface_speed_min)}, {"mean", number(d.surface_speed_mean)},
-                        {"max", number(d.surface_speed_max)}};
-  j["speed"] = {{"min", number(d.speed_min)}, {"mean", number(d.speed_mean)}, {"max", number(d.speed_max)}};
-  return j;
 }
 
 int run_field(const std::vector<std::string>& files, const std::vector<std::string>& overrides, bool json) {
@@ -584,11 +418,10 @@ int run_field(const std::vector<std::string>& files, const std::vector<std::stri
     }
     variables[o.substr(0, eq)] = o.substr(eq + 1);
   }
-  const field::NetcdfDescription d = field::describe_netcdf(files, variables);
   if (json) {
-    std::cout << description_json(d).dump(2) << "\n";
+    std::cout << forecast_description_json(files, variables, 2) << "\n";
   } else {
-    std::cout << d.text;
+    std::cout << forecast_description_text(files, variables);
   }
   return exit_code_ok;
 }

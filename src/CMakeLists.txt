@@ -4,6 +4,7 @@ add_library(auvplan_core STATIC
   field/field_factory.cpp
   field/netcdf_field.cpp
   field/netcdf_reader.cpp
+  field/netcdf_memory.cpp
   field/netcdf/schema.cpp
   field/netcdf/util.cpp
   field/netcdf/velocity.cpp
@@ -43,6 +44,8 @@ add_library(auvplan_core STATIC
   times/time_syntax.cpp
   diagnose/no_route.cpp
   progress/progress.cpp
+  run/plan_run.cpp
+  io/forecast_description.cpp
 )
 add_library(auvplan::core ALIAS auvplan_core)
 target_include_directories(auvplan_core

@@ -13,6 +13,7 @@ enum class ErrorCode : int {
   // 3 is reserved for "no route", which is a planning status, never an exception.
   output_failed = 4,   // a result file could not be written
   worker_failed = 5,   // a parallel worker threw, died or timed out
+  cancelled = 130,     // stopped on request (a progress hook threw Cancelled): as a shell reports SIGINT
 };
 
 /// Process exit code of the command-line tool for an error code.
@@ -34,6 +35,12 @@ class Error : public std::runtime_error {
 class InputError : public Error {
  public:
   explicit InputError(const std::string& message) : Error(ErrorCode::invalid_input, message) {}
+};
+
+/// Thrown by a progress hook (search.hpp) to stop a plan; nothing is written.
+class Cancelled : public Error {
+ public:
+  explicit Cancelled(const std::string& message = "cancelled") : Error(ErrorCode::cancelled, message) {}
 };
 
 }  // namespace auvplan

@@ -49,6 +49,7 @@ class ProgressReporter final : public SearchProgress {
   void on_progress(std::uint64_t expanded, std::uint64_t nodes) override;
   void on_refine(std::uint64_t evaluations, std::uint64_t budget, double best_arrival) override;
   void on_departures(std::size_t done, std::size_t total) override;
+  void on_search(std::size_t index, std::size_t total) override;  // next_search("departure I of N")
 
  private:
   // Writes a line under the rate limit (none in a run's first second).

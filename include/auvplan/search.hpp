@@ -93,6 +93,14 @@ class SearchProgress {
     (void)done;
     (void)total;
   }
+  /// A departure sweep planned one search after another: search `index`
+  /// (1-based) of `total` begins. By default nothing.
+  virtual void on_search(std::size_t index, std::size_t total) {
+    (void)index;
+    (void)total;
+  }
+  // Any hook may throw (e.g. Cancelled, error.hpp) to stop the plan: the
+  // search, the refinement and the executors unwind without leaving work behind.
 };
 
 struct SearchStats {

@@ -1,6 +1,7 @@
 #include "field/netcdf_reader.hpp"
 
 #include <netcdf.h>
+#include <netcdf_mem.h>
 
 #include <algorithm>
 #include <array>
@@ -12,6 +13,7 @@
 
 #include "auvplan/error.hpp"
 #include "auvplan/geo.hpp"
+#include "auvplan/netcdf_memory.hpp"
 #include "field/netcdf/detect.hpp"
 #include "field/netcdf_header_check.hpp"
 #include "field/forecast_paths.hpp"
@@ -128,11 +130,16 @@ std::size_t Var::size() const noexcept {
 
 File::File(std::string path) : path_(std::move(path)) {
   std::error_code ec;
-  const bool remote = is_remote_forecast(path_);  // OPeNDAP: NetCDF-C opens the URL itself
+  memory_ = find_memory_image(path_);  // an in-memory dataset (netcdf_memory.hpp)
+  const bool remote = memory_ != nullptr || is_remote_forecast(path_);  // OPeNDAP: NetCDF-C opens the URL itself
   if (!remote && !std::filesystem::exists(path_, ec)) throw InputError(path_ + ": cannot open: no such file");
   if (!remote && std::filesystem::is_directory(path_, ec)) throw InputError(path_ + ": cannot open: it is a directory");
   if (!remote) check_netcdf_before_open(path_);
-  const int status = nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
+  // nc_open_mem only reads the bytes (NC_NOWRITE); memory_ keeps them alive while open.
+  const int status =
+      memory_ ? nc_open_mem(path_.c_str(), NC_NOWRITE, memory_->size(),
+                            const_cast<unsigned char*>(memory_->data()), &ncid_)
+              : nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
   if (status != NC_NOERR) {
     ncid_ = -1;
     if (remote) {
@@ -244,7 +251,11 @@ File::~File() {
 }
 
 File::File(File&& other) noexcept
-    : path_(std::move(other.path_)), ncid_(other.ncid_), vars_(std::move(other.vars_)), dims_(std::move(other.dims_)) {
+    : path_(std::move(other.path_)),
+      memory_(std::move(other.memory_)),
+      ncid_(other.ncid_),
+      vars_(std::move(other.vars_)),
+      dims_(std::move(other.dims_)) {
   other.ncid_ = -1;
 }
 
@@ -252,6 +263,7 @@ File& File::operator=(File&& other) noexcept {
   if (this != &other) {
     if (ncid_ >= 0) nc_close(ncid_);
     path_ = std::move(other.path_);
+    memory_ = std::move(other.memory_);
     ncid_ = other.ncid_;
     vars_ = std::move(other.vars_);
     dims_ = std::move(other.dims_);
@@ -280,6 +292,7 @@ void File::check_classic_size() const {
   int format = 0;
   nc_inq_format(ncid_, &format);
   if (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5) return;
+  if (memory_) return;  // written here, whole
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path_, ec);
   if (ec) return;

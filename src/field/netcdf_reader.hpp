@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -93,6 +94,7 @@ class File {
   void check_classic_size() const;
 
   std::string path_;
+  std::shared_ptr<const std::vector<unsigned char>> memory_;  // in-memory datasets: their bytes
   int ncid_ = -1;
   std::vector<Var> vars_;
   std::map<std::string, std::size_t, std::less<>> dims_;

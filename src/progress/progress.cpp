@@ -103,6 +103,10 @@ void ProgressReporter::on_departures(std::size_t done, std::size_t total) {
   show(departures_progress_line(done, total, std::chrono::duration<double>(now - start_).count()));
 }
 
+void ProgressReporter::on_search(std::size_t index, std::size_t total) {
+  next_search("departure " + std::to_string(index) + " of " + std::to_string(total));
+}
+
 void ProgressReporter::show(const std::string& text) {
   const auto now = std::chrono::steady_clock::now();
   const double total = std::chrono::duration<double>(now - start_).count();
