@@ -10,6 +10,7 @@ packages=(
   libtbb-dev libopenmpi-dev openmpi-bin
   libnetcdf-dev netcdf-bin libgeographiclib-dev
   python3 python3-matplotlib python3-numpy
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-xarray python3-pandas python3-netcdf4
   clang libclang-rt-14-dev
 )
 

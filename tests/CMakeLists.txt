@@ -25,6 +25,7 @@ set(AUVPLAN_TEST_SOURCES
   test_diagnose.cpp
   test_scenarios.cpp
   test_refine.cpp
+  test_netcdf_memory.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)

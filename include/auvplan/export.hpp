@@ -79,6 +79,12 @@ std::vector<std::string> export_route(const PlanResult& result, ExportFormat for
 void add_export(OutputTransaction& out, const PlanResult& result, ExportFormat format, const std::string& path,
                 const ExportOptions& options = {}, std::vector<std::string>* warnings = nullptr);
 
+/// The text one-file export `format` (kml, geojson, gpx, csv) writes for the
+/// route, without writing it. Throws InputError as add_export, and for the
+/// other formats.
+[[nodiscard]] std::string render_export(const PlanResult& result, ExportFormat format,
+                                        const ExportOptions& options = {});
+
 /// Checks before planning that an export's destination can be written: the
 /// folder of a file, or a goto/yo folder (which may be created). Throws
 /// InputError for a malformed path and Error(output_failed) otherwise.

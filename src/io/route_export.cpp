@@ -591,6 +591,19 @@ void add_export(OutputTransaction& out, const PlanResult& result, ExportFormat f
   if (warnings) warnings->insert(warnings->end(), notes.begin(), notes.end());
 }
 
+std::string render_export(const PlanResult& result, ExportFormat format, const ExportOptions& options) {
+  io::check_export_options(options);
+  check_result(result, format);
+  switch (format) {
+    case ExportFormat::kml: return kml(result, options);
+    case ExportFormat::geojson: return geojson(result, options);
+    case ExportFormat::gpx: return gpx(result, options);
+    case ExportFormat::csv: return csv(result);
+    default: break;
+  }
+  throw InputError(std::string("format ") + to_string(format) + ": not a one-file text export (kml geojson gpx csv)");
+}
+
 void check_export_destination(ExportFormat format, const std::string& path, const ExportOptions& options) {
   if (path.empty()) throw InputError(std::string("format ") + to_string(format) + ": the output path is empty");
   if (format == ExportFormat::goto_list || format == ExportFormat::yo) {

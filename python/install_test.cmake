@@ -1,0 +1,26 @@
+# ctest: cmake --install into a temporary prefix, then the installed package
+# imports from there alone and reports the CLI's version.
+# -D BUILD_DIR=... -D WORK_DIR=... -D PYTHON=... -D PACKAGE_DIR=... (relative to the prefix)
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed (${rc})")
+endif()
+foreach(f __init__.py __init__.pyi _dataset.py _result.py py.typed)
+  if(NOT EXISTS ${prefix}/${PACKAGE_DIR}/auvplan/${f})
+    message(FATAL_ERROR "not installed: ${PACKAGE_DIR}/auvplan/${f}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PACKAGE_DIR}
+                        ${PYTHON} -c "import auvplan; print(auvplan.__file__); print(auvplan.__version__)"
+                WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^${prefix}/")
+  message(FATAL_ERROR "the installed package does not import from ${prefix}: ${rc}\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${prefix}/bin/auvplan --version OUTPUT_VARIABLE cli)
+string(REGEX REPLACE "^auvplan ([^\n]*)\n?$" "\\1" cli_version "${cli}")
+if(NOT out MATCHES "\n${cli_version}\n$")
+  message(FATAL_ERROR "installed auvplan.__version__ is not the CLI's ${cli_version}: ${out}")
+endif()
+file(REMOVE_RECURSE ${WORK_DIR})
