@@ -16,7 +16,8 @@ set(AUVPLAN_PYTHON_SOURCES
 # The static core library goes into the extension module: position-independent
 # code (the core alone; the programs and tests keep their own flags).
 set_target_properties(auvplan_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-pybind11_add_module(auvplan_python MODULE src/auvplan_module.cpp)
+# NO_EXTRAS: no LTO (the core is not built with it) and no stripping.
+pybind11_add_module(auvplan_python MODULE NO_EXTRAS src/auvplan_module.cpp)
 set_target_properties(auvplan_python PROPERTIES
   OUTPUT_NAME _auvplan
   LIBRARY_OUTPUT_DIRECTORY ${AUVPLAN_PYTHON_DIR}/auvplan)

@@ -131,7 +131,7 @@ class _Current:
             if isinstance(item, (str, os.PathLike)):
                 path = os.fspath(item)
                 self.files.append(path if "://" in path else os.path.abspath(path))
-            elif type(item).__name__ == "Dataset" and hasattr(item, "variables"):
+            elif hasattr(item, "data_vars") and hasattr(item, "sizes"):  # an xarray.Dataset
                 from ._dataset import to_image
 
                 image = to_image(item)

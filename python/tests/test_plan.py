@@ -92,7 +92,7 @@ def test_exports_equal_cli(tmp_path):
     frame = result.to_dataframe()
     assert len(frame) == len(result.legs)
     assert list(frame["arrive"]) == [leg["arrive"] for leg in result.legs]
-    assert "<result" in (tmp_path / "py.xml").read_text()
+    assert "<auvplan_result" in (tmp_path / "py.xml").read_text()
 
 
 def test_no_route_is_a_status(tmp_path):
@@ -105,3 +105,12 @@ def test_no_route_is_a_status(tmp_path):
     assert math.isinf(result.travel_time)
     with pytest.raises(auvplan.InputError, match="no route"):
         result.export(tmp_path / "x.csv")
+
+
+def test_robust_mission_equals_cli_json(tmp_path):
+    # <scenarios>: the robust route, on a coarser grid than the example's (which takes minutes).
+    mission = mission_variant(tmp_path, "robust-meandering-jet", spacing=1.0)
+    result = auvplan.plan(mission)
+    doc = result.to_dict()
+    assert "objective" in doc and len(doc["scenarios"]) == 3
+    assert without_timings(doc) == without_timings(cli_json(mission))
