@@ -4,6 +4,7 @@ add_library(auvplan_core STATIC
   field/field_factory.cpp
   field/netcdf_field.cpp
   field/netcdf_reader.cpp
+  field/netcdf_memory.cpp
   field/netcdf/schema.cpp
   field/netcdf/util.cpp
   field/netcdf/velocity.cpp
@@ -49,6 +50,8 @@ add_library(auvplan_core STATIC
   guidance/guided_flight.cpp
   guidance/mission_guidance.cpp
   guidance/flyable_list.cpp
+  run/plan_run.cpp
+  io/forecast_description.cpp
 )
 add_library(auvplan::core ALIAS auvplan_core)
 target_include_directories(auvplan_core

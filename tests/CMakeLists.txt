@@ -28,6 +28,7 @@ set(AUVPLAN_TEST_SOURCES
   test_regression.cpp
   test_bounds.cpp
   test_guidance.cpp
+  test_netcdf_memory.cpp
 )
 if(AUVPLAN_WITH_MPI)
   list(APPEND AUVPLAN_TEST_SOURCES test_mpi.cpp)
