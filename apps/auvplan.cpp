@@ -503,6 +503,7 @@ int run_plan(int argc, char** argv, const PlanOptions& options) {
     if (o.sectors > 0) mission.grid.sectors = o.sectors;
     if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
     if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
+    if (!o.refine.empty()) mission.search.refine = o.refine == "on";
     return run_plan_scenarios(std::move(mission), o, executor_config(o));
   }
   if (!o.previous.empty()) o.previous_points = read_route_file(mission, o.previous).waypoints;

@@ -21,6 +21,7 @@ add_library(auvplan_core STATIC
   traverse/edge_traverser.cpp
   grid/grid.cpp
   search/time_dependent_search.cpp
+  scenarios/robust_refiner.cpp
   scenarios/robust_search.cpp
   scenarios/scenario_executor.cpp
   scenarios/scenario_planner.cpp

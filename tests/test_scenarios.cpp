@@ -346,7 +346,8 @@ TEST(ScenarioPlanner, IdenticalScenariosAreThePlainPlannerBitForBit) {
 class ThreeJets : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    planner_ = new ScenarioPlanner(read_mission(source_path("tests/data/scenarios/paper-coarse-k3.xml")));
+    // The graph's robust route: these tests check the search.
+    planner_ = new ScenarioPlanner(without_refinement(read_mission(source_path("tests/data/scenarios/paper-coarse-k3.xml"))));
     result_ = new PlanResult(planner_->plan());
   }
   static void TearDownTestSuite() {
@@ -432,7 +433,7 @@ TEST_F(ThreeJets, ThreadsExecutorIsBitIdenticalToSerial) {
 }
 
 TEST(ScenarioPlanner, TheIncumbentChangesTheWorkNotTheRoute) {
-  const ScenarioPlanner planner(read_mission(source_path("tests/data/scenarios/small-k3.xml")));
+  const ScenarioPlanner planner(without_refinement(read_mission(source_path("tests/data/scenarios/small-k3.xml"))));
   const PlanResult with = planner.plan();
   ScenarioRequest request;
   request.incumbent = false;
@@ -444,7 +445,8 @@ TEST(ScenarioPlanner, TheIncumbentChangesTheWorkNotTheRoute) {
 }
 
 TEST(ScenarioPlanner, ALabelCapReportsBoundsThatHoldTheOptimum) {
-  const ScenarioPlanner planner(read_mission(source_path("tests/data/scenarios/small-k3.xml")));
+  // The bounds hold routes on the grid (a refined route may undercut them).
+  const ScenarioPlanner planner(without_refinement(read_mission(source_path("tests/data/scenarios/small-k3.xml"))));
   const PlanResult exact = planner.plan();
   ScenarioRequest request;
   request.max_labels_per_node = 2;
@@ -460,7 +462,8 @@ TEST(ScenarioPlanner, ALabelCapReportsBoundsThatHoldTheOptimum) {
 }
 
 TEST(ScenarioPlanner, ExpectedObjectiveIsNoWorseThanTheWorstCaseRouteOnAverage) {
-  Mission m = read_mission(source_path("tests/data/scenarios/small-k3.xml"));
+  // A property of the exact search on the graph.
+  Mission m = without_refinement(read_mission(source_path("tests/data/scenarios/small-k3.xml")));
   const PlanResult worst = ScenarioPlanner(m).plan();
   m.scenarios->objective = ScenarioObjective::expected;
   const ScenarioPlanner planner(m);
@@ -483,6 +486,80 @@ TEST(ScenarioPlanner, NoRouteInOneScenarioIsNoRouteNamingIt) {
   ASSERT_TRUE(r.scenarios.has_value());
   EXPECT_EQ(r.scenarios->no_route_scenario, "westward-gale");
   EXPECT_TRUE(r.legs.empty());
+}
+
+// ---------------------------------------------------------------------------
+// Refinement of the robust route.
+// ---------------------------------------------------------------------------
+
+// Refined, the robust route is never worse than the graph's, for both
+// objectives; its waypoints are free points of the region, each scenario's time
+// is the route re-flown there on its committed profiles, and the route does not
+// depend on the executor.
+TEST(RobustRefine, NeverWorseThanTheGraphRouteAndEveryTimeIsAReflight) {
+  for (const ScenarioObjective objective : {ScenarioObjective::worst, ScenarioObjective::expected}) {
+    SCOPED_TRACE(to_string(objective));
+    Mission m = read_mission(source_path("tests/data/scenarios/small-k3.xml"));
+    m.scenarios->objective = objective;
+    const ScenarioPlanner planner(m);
+    ScenarioRequest graph_request;
+    graph_request.refine = false;
+    const PlanResult graph = planner.plan(graph_request);
+    const PlanResult refined = planner.plan();
+    ASSERT_EQ(graph.status, SearchStatus::ok);
+    ASSERT_EQ(refined.status, SearchStatus::ok);
+    EXPECT_LE(refined.scenarios->value, graph.scenarios->value);
+    EXPECT_EQ(refined.graph_travel_time, graph.travel_time);
+    EXPECT_EQ(graph.graph_travel_time, graph.travel_time);
+    EXPECT_GT(refined.stats.refine_evaluations, 0u);
+    EXPECT_EQ(graph.stats.refine_evaluations, 0u);
+    // Off the grid: some waypoint is not a grid vertex.
+    const std::vector<Vec2> points = route_positions(refined);
+    bool off_grid = false;
+    for (const Vec2 p : points) {
+      EXPECT_TRUE(m.region.contains(p)) << p.x << "," << p.y;
+      off_grid = off_grid || std::abs(p.x - std::round(p.x)) > 1e-9 || std::abs(p.y - std::round(p.y)) > 1e-9;
+    }
+    EXPECT_TRUE(off_grid);
+    std::vector<int> profiles;
+    for (const Leg& leg : refined.legs) profiles.push_back(leg.profile);
+    std::vector<double> arrivals;
+    for (std::size_t k = 0; k < planner.scenario_count(); ++k) {
+      const std::vector<double> times = simulate_route(planner.traverser(k), points, profiles, refined.depart_time);
+      EXPECT_EQ(times.back(), refined.scenarios->scenarios[k].arrival_time);
+      arrivals.push_back(times.back());
+    }
+    EXPECT_EQ(objective_value(objective, planner.weights(), arrivals), refined.scenarios->value);
+    // The threads executor runs the search; the refinement gives the same route.
+    ExecutorConfig config;
+    config.kind = ExecutorKind::threads;
+    config.workers = 2;
+    const std::unique_ptr<ScenarioExecutor> threads = make_scenario_executor(planner.traversers(), config);
+    ScenarioRequest on_threads;
+    on_threads.executor = threads.get();
+    const PlanResult t = planner.plan(on_threads);
+    EXPECT_EQ(route_positions(t), points);
+    EXPECT_EQ(t.scenarios->value, refined.scenarios->value);
+  }
+}
+
+// The mission's <search refine="off"> and the request's override.
+TEST(RobustRefine, OffGivesTheGraphRoute) {
+  Mission m = read_mission(source_path("tests/data/scenarios/small-k3.xml"));
+  const PlanResult by_request = [&] {
+    ScenarioRequest r;
+    r.refine = false;
+    return ScenarioPlanner(m).plan(r);
+  }();
+  const PlanResult by_mission = ScenarioPlanner(without_refinement(m)).plan();
+  ASSERT_EQ(by_mission.status, SearchStatus::ok);
+  EXPECT_EQ(route_positions(by_request), route_positions(by_mission));
+  EXPECT_EQ(by_mission.travel_time, by_mission.graph_travel_time);
+  // Graph routes turn at vertices of the unit grid.
+  for (const Vec2 p : route_positions(by_mission)) {
+    EXPECT_DOUBLE_EQ(p.x, std::round(p.x));
+    EXPECT_DOUBLE_EQ(p.y, std::round(p.y));
+  }
 }
 
 // ---------------------------------------------------------------------------

@@ -166,11 +166,12 @@ class Planner {
   [[nodiscard]] const EdgeTraverser& traverser() const noexcept { return *traverser_; }
   [[nodiscard]] const Grid& grid() const noexcept { return *grid_; }
   [[nodiscard]] const std::vector<DiveProfile>& profiles() const noexcept { return traverser_->profiles(); }
+  /// Whether a free waypoint (frame coordinates) may be used: as a grid vertex
+  /// may (region, lon/lat region, water).
+  [[nodiscard]] bool admissible(Vec2 p) const;
 
  private:
   [[nodiscard]] std::shared_ptr<const Grid> make_grid(Vec2 start) const;
-  /// Whether a free waypoint may be used: as a grid vertex may (region, lon/lat region, water).
-  [[nodiscard]] bool admissible(Vec2 p) const;
   [[nodiscard]] RoutePlan refine(RoutePlan graph_route, std::span<const std::vector<Vec2>> routes, const Grid& grid,
                                  std::uint64_t nodes_expanded, double depart, EdgeCostExecutor& executor,
                                  PlanStats& stats, SearchProgress* progress) const;

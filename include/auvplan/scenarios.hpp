@@ -26,6 +26,8 @@
 
 namespace auvplan {
 
+struct RobustRoute;  // scenarios/robust_refiner.hpp
+
 /// One (edge, profile) pair to fly in one scenario.
 struct ScenarioEdgeTask {
   NodeId from = no_node;
@@ -130,6 +132,9 @@ struct ScenarioRequest {
   /// 0: exact; otherwise the label cap of RobustSearchOptions (an approximation
   /// whose gap the result reports).
   std::size_t max_labels_per_node = 0;
+  /// Overrides the mission's <search refine>: refine the robust graph route
+  /// (free waypoints, one profile per leg in every scenario; never worse).
+  std::optional<bool> refine;
 };
 
 /// Plans a mission with <scenarios>. Builds one Planner per scenario (each
@@ -144,11 +149,15 @@ class ScenarioPlanner {
 
   /// The robust route. Its legs carry the times of the scenario that arrives
   /// last (PlanResult::robust names it); status no_route, with the scenario
-  /// named, when no route can be flown in every scenario.
+  /// named, when no route can be flown in every scenario. Refined (unless the
+  /// request or the mission says not), the objective's lower_bound is that of
+  /// routes on the grid, which the refined route may undercut.
   [[nodiscard]] PlanResult plan(const ScenarioRequest& request = {}) const;
 
   /// Flies a route in every scenario. `profiles` (one per leg) commits the
   /// profiles; empty: the profiles that minimise the objective on this route
+  /// (at most 64 Pareto labels per waypoint: on long routes an approximation,
+  /// whose gap the objective's lower_bound reports)
   /// (the robust search on the route alone). Throws InputError as Planner::evaluate.
   [[nodiscard]] PlanResult evaluate(std::span<const Vec2> waypoints, std::span<const int> profiles,
                                     const EvaluateOptions& options = {}) const;
@@ -165,6 +174,12 @@ class ScenarioPlanner {
  private:
   [[nodiscard]] PlanResult finish(const std::vector<Vec2>& positions, const std::vector<int>& profiles,
                                   const std::vector<double>& times, double depart) const;
+  /// The robust graph route refined (scenarios/robust_refiner.hpp).
+  [[nodiscard]] RobustRoute refine(const RobustRoute& graph, double depart, PlanStats& stats) const;
+  /// The profiles that minimise the objective on a route: the robust search on
+  /// the route alone (exact with max_labels 0, else with that label cap).
+  [[nodiscard]] RobustSearchOutcome route_profiles(const std::vector<Vec2>& positions, double depart,
+                                                   TraverseCounters* counters, std::size_t max_labels = 0) const;
 
   Mission mission_;
   std::vector<std::unique_ptr<Planner>> planners_;

@@ -5,8 +5,40 @@
 
 #include "auvplan/error.hpp"
 #include "auvplan/refine.hpp"
+#include "refine/chain_sweeper.hpp"
 
 namespace auvplan {
+namespace refine_detail {
+
+double longest_leg(std::span<const Vec2> points) {
+  double longest = 0.0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) longest = std::max(longest, norm(points[i + 1] - points[i]));
+  return longest;
+}
+
+std::vector<Vec2> split_legs(std::span<const Vec2> points, double leg, const WaypointCheck& admissible,
+                             std::vector<std::size_t>* parent) {
+  std::vector<Vec2> out{points.front()};
+  if (parent) parent->clear();
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec2 a = points[i];
+    const Vec2 b = points[i + 1];
+    const auto parts = static_cast<int>(std::ceil(norm(b - a) / leg - 1e-9));
+    std::vector<Vec2> inner;
+    bool ok = true;
+    for (int k = 1; k < parts && ok; ++k) {
+      const Vec2 p = a + (static_cast<double>(k) / parts) * (b - a);
+      ok = admissible(p);
+      inner.push_back(p);
+    }
+    if (ok) out.insert(out.end(), inner.begin(), inner.end());
+    out.push_back(b);
+    if (parent) parent->resize(out.size() - 1, i);
+  }
+  return out;
+}
+
+}  // namespace refine_detail
 
 bool RoutePlan::feasible() const noexcept {
   return points.size() >= 2 && times.size() == points.size() && std::isfinite(times.back());
@@ -15,6 +47,12 @@ bool RoutePlan::feasible() const noexcept {
 double RoutePlan::arrival() const noexcept { return feasible() ? times.back() : infeasible_time; }
 
 namespace {
+
+using refine_detail::Chain;
+using refine_detail::ChainLeg;
+using refine_detail::ChainSweeper;
+using refine_detail::longest_leg;
+using refine_detail::split_legs;
 
 // The positions of the legs of one batch: leg i runs from node 2i to node 2i + 1.
 class LegNodes final : public NodePositions {
@@ -99,12 +137,6 @@ double route_length(std::span<const Vec2> points) {
   return length;
 }
 
-double longest_leg(std::span<const Vec2> points) {
-  double longest = 0.0;
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) longest = std::max(longest, norm(points[i + 1] - points[i]));
-  return longest;
-}
-
 // A coarse version of a route through some of its own points (which are
 // admissible): the ones nearest to equal steps of arc length, no step longer
 // than about `leg`.
@@ -130,193 +162,62 @@ std::vector<Vec2> coarsen(std::span<const Vec2> points, double leg) {
   return out;
 }
 
-// Splits every leg longer than `leg` into equal parts no longer than it,
-// where the new points are admissible.
-std::vector<Vec2> split_legs(std::span<const Vec2> points, double leg, const WaypointCheck& admissible) {
-  std::vector<Vec2> out{points.front()};
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Vec2 a = points[i];
-    const Vec2 b = points[i + 1];
-    const auto parts = static_cast<int>(std::ceil(norm(b - a) / leg - 1e-9));
-    std::vector<Vec2> inner;
-    bool ok = true;
-    for (int k = 1; k < parts && ok; ++k) {
-      const Vec2 p = a + (static_cast<double>(k) / parts) * (b - a);
-      ok = admissible(p);
-      inner.push_back(p);
+// One ocean: each leg flown on its best profile at its departure (the state
+// at a waypoint is the arrival there and the profile of the leg into it).
+class OneOcean {
+ public:
+  using State = EdgeCost;
+  explicit OneOcean(Coster& coster) : coster_(coster) {}
+
+  void begin_sweep(const Chain<State>& /*route*/) {}
+  void cost(std::span<const ChainLeg<State>> legs, std::vector<State>& out) {
+    legs_.clear();
+    for (const ChainLeg<State>& leg : legs) {
+      // Cut off at the previous sweep's arrival at the leg's far waypoint.
+      legs_.push_back({leg.from, leg.to, leg.fly ? leg.depart.arrive : infeasible_time, leg.bound.arrive});
     }
-    if (ok) out.insert(out.end(), inner.begin(), inner.end());
-    out.push_back(b);
+    coster_.cost(legs_, out);
   }
-  return out;
+  [[nodiscard]] double score(const State& s, std::size_t /*waypoint*/) const { return s.arrive; }
+  [[nodiscard]] double objective(const State& s) const { return s.arrive; }
+  [[nodiscard]] std::uint64_t evaluations() const { return coster_.evaluations; }
+
+ private:
+  Coster& coster_;
+  std::vector<Coster::Leg> legs_;
+};
+
+Chain<EdgeCost> to_chain(const RoutePlan& route) {
+  Chain<EdgeCost> chain{route.points, {}};
+  for (std::size_t i = 0; i < route.points.size(); ++i) {
+    chain.at.push_back({route.times[i], i == 0 ? -1 : route.profiles[i - 1]});
+  }
+  return chain;
 }
 
+RoutePlan to_route(const Chain<EdgeCost>& chain) {
+  RoutePlan route{chain.points, {}, {}};
+  for (std::size_t i = 0; i < chain.at.size(); ++i) {
+    route.times.push_back(chain.at[i].arrive);
+    if (i > 0) route.profiles.push_back(chain.at[i].profile);
+  }
+  return route;
+}
+
+// The sweeps of one ocean, on RoutePlans.
 class Refiner {
  public:
   Refiner(const WaypointCheck& admissible, const RefineSettings& settings, Coster& coster, SearchProgress* progress)
-      : admissible_(admissible), settings_(settings), coster_(coster), progress_(progress) {
-    min_step_ = settings.min_step > 0.0 ? settings.min_step : 1e-3 * settings.leg_length;
-  }
-
-  [[nodiscard]] bool budget_left() const { return coster_.evaluations < settings_.max_evaluations; }
-  int sweeps = 0;
-
-  // Sweeps a route at its resolution until it stops gaining (at most
-  // `max_sweeps` sweeps).
-  RoutePlan level(RoutePlan route, int max_sweeps) {
-    const std::size_t n = route.points.size() - 1;  // legs
-    std::vector<double> steps(route.points.size(), 0.0);
-    for (std::size_t k = 1; k < n; ++k) {
-      const double shorter = std::min(norm(route.points[k] - route.points[k - 1]),
-                                      norm(route.points[k + 1] - route.points[k]));
-      steps[k] = 0.25 * shorter;
-    }
-    for (int s = 0; s < max_sweeps && n >= 2 && route.feasible() && budget_left(); ++s) {
-      ++sweeps;
-      RoutePlan next = sweep(route, steps);
-      const bool gained = next.feasible() && next.arrival() < route.arrival();
-      // The best of every route swept so far: what the refinement returns.
-      best_ = std::min(best_, gained ? next.arrival() : route.arrival());
-      if (progress_) progress_->on_refine(coster_.evaluations, settings_.max_evaluations, best_);
-      if (gained) {
-        const double gain = (route.arrival() - next.arrival()) / (route.arrival() - route.times.front());
-        route = std::move(next);
-        if (gain < settings_.min_gain) break;
-      } else {
-        // A sweep that does not gain (possible only where a leg's feasibility
-        // changes with its departure): try again with smaller moves.
-        for (double& h : steps) h *= 0.5;
-      }
-      if (std::all_of(steps.begin() + 1, steps.end() - 1, [&](double h) { return h < min_step_; })) break;
-    }
-    return route;
+      : model_(coster), sweeper_(admissible, settings, model_, progress) {}
+  [[nodiscard]] bool budget_left() const { return sweeper_.budget_left(); }
+  [[nodiscard]] int sweeps() const { return sweeper_.sweeps; }
+  RoutePlan level(const RoutePlan& route, int max_sweeps) {
+    return to_route(sweeper_.level(to_chain(route), max_sweeps));
   }
 
  private:
-  // One forward sweep: waypoints 1..n-1 in turn, each moved to the best point
-  // of a 5-point stencil (along and across the chord of its neighbours) or of
-  // the Newton step fitted to it, judged by the arrival at the next waypoint:
-  // with the later waypoints fixed, the goal's arrival depends on this
-  // waypoint only through that arrival, and grows with it (FIFO legs).
-  RoutePlan sweep(const RoutePlan& old, std::vector<double>& steps) {
-    const std::size_t n = old.points.size() - 1;
-    RoutePlan route = old;
-    std::vector<Coster::Leg> legs;
-    std::vector<EdgeCost> first;
-    std::vector<EdgeCost> second;
-    std::vector<Vec2> candidates;
-    // The leg into waypoint 1 at the departure: known from the route.
-    EdgeCost into{route.times[1], route.profiles[0]};
-    for (std::size_t k = 1; k < n; ++k) {
-      const Vec2 a = route.points[k - 1];
-      const Vec2 p = route.points[k];
-      const Vec2 b = route.points[k + 1];
-      const double t = route.times[k - 1];
-      const double cutoff = old.times[k + 1];
-      const double h = steps[k];
-      Vec2 u = b - a;
-      const double chord = norm(u);
-      u = chord > 0.0 ? (1.0 / chord) * u : Vec2{1.0, 0.0};
-      const Vec2 w{-u.y, u.x};
-      candidates.clear();
-      candidates.push_back(p);
-      // Along the chord and across it, both ways; a waypoint whose step fell
-      // below the smallest has settled and is only flown.
-      const bool settled = h < min_step_;
-      if (!settled) {
-        for (const Vec2 d : {-1.0 * u, u, -1.0 * w, w}) candidates.push_back(p + h * d);
-      }
-      // Stage 1: legs into the candidates (the centre's is known).
-      legs.clear();
-      for (std::size_t c = 1; c < candidates.size(); ++c) {
-        const bool ok = usable(candidates[c], a, b);
-        legs.push_back({a, candidates[c], ok ? t : infeasible_time, cutoff});
-      }
-      coster_.cost(legs, first);
-      first.insert(first.begin(), into);
-      // Stage 2: legs out of them.
-      legs.clear();
-      for (std::size_t c = 0; c < candidates.size(); ++c) legs.push_back({candidates[c], b, first[c].arrive, cutoff});
-      coster_.cost(legs, second);
-
-      std::size_t best = 0;
-      for (std::size_t c = 1; c < candidates.size(); ++c) {
-        if (second[c].arrive < second[best].arrive) best = c;
-      }
-      // The Newton step of the quadratic fitted to the stencil.
-      bool newton_won = false;
-      double newton_length = 0.0;
-      if (const auto step = settled ? std::nullopt : newton(second)) {
-        const Vec2 q = p + h * (step->x * u + step->y * w);
-        newton_length = h * norm(*step);
-        if (usable(q, a, b)) {
-          const Coster::Leg in{a, q, t, cutoff};
-          std::vector<EdgeCost> one;
-          coster_.cost({&in, 1}, one);
-          const Coster::Leg out{q, b, one[0].arrive, cutoff};
-          std::vector<EdgeCost> two;
-          coster_.cost({&out, 1}, two);
-          if (two[0].arrive < second[best].arrive) {
-            candidates.push_back(q);
-            first.push_back(one[0]);
-            second.push_back(two[0]);
-            best = candidates.size() - 1;
-            newton_won = true;
-          }
-        }
-      }
-      if (!std::isfinite(second[best].arrive)) {
-        route.times.back() = infeasible_time;  // the sweep fails; the caller keeps the old route
-        return route;
-      }
-      if (best == 0) {
-        steps[k] = 0.5 * h;
-      } else {
-        steps[k] = newton_won ? std::clamp(newton_length, 0.25 * h, 2.0 * h) : 1.5 * h;
-        // A waypoint that moved unsettles its neighbours.
-        const double moved = norm(candidates[best] - p);
-        steps[k - 1] = std::max(steps[k - 1], 0.5 * moved);
-        steps[k + 1] = std::max(steps[k + 1], 0.5 * moved);
-      }
-      route.points[k] = candidates[best];
-      route.times[k] = first[best].arrive;
-      route.profiles[k - 1] = first[best].profile;
-      route.times[k + 1] = second[best].arrive;
-      route.profiles[k] = second[best].profile;
-      into = second[best];
-    }
-    return route;
-  }
-
-  // A candidate waypoint: admissible and not on a neighbour.
-  bool usable(Vec2 q, Vec2 a, Vec2 b) const {
-    return norm(q - a) > 0.5 * min_step_ && norm(q - b) > 0.5 * min_step_ && admissible_(q);
-  }
-
-  // The minimiser of the quadratic through the stencil's arrivals along each
-  // axis (in units of the stencil step), when both are convex; at most 2
-  // steps along each.
-  static std::optional<Vec2> newton(const std::vector<EdgeCost>& f) {
-    for (const EdgeCost& c : f) {
-      if (!std::isfinite(c.arrive)) return std::nullopt;
-    }
-    // f[0] is the centre, then -u, +u, -w, +w.
-    const double f0 = f[0].arrive;
-    const double hu = f[1].arrive - 2.0 * f0 + f[2].arrive;
-    const double hw = f[3].arrive - 2.0 * f0 + f[4].arrive;
-    if (!(hu > 0.0) || !(hw > 0.0)) return std::nullopt;
-    const Vec2 s{std::clamp(-0.5 * (f[2].arrive - f[1].arrive) / hu, -2.0, 2.0),
-                 std::clamp(-0.5 * (f[4].arrive - f[3].arrive) / hw, -2.0, 2.0)};
-    if (!(norm(s) > 0.0)) return std::nullopt;
-    return s;
-  }
-
-  const WaypointCheck& admissible_;
-  const RefineSettings& settings_;
-  Coster& coster_;
-  SearchProgress* progress_;
-  double best_ = infeasible_time;
-  double min_step_ = 0.0;
+  OneOcean model_;
+  ChainSweeper<OneOcean> sweeper_;
 };
 
 }  // namespace
@@ -381,7 +282,7 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
     if (finer.arrival() < route.arrival()) route = std::move(finer);
   }
   st.evaluations = coster.evaluations;
-  st.sweeps = refiner.sweeps;
+  st.sweeps = refiner.sweeps();
   return route;
 }
 

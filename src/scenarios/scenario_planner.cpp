@@ -1,13 +1,18 @@
 // The planner over <scenarios>: one Planner per scenario, the robust search on
 // the first scenario's grid, and results with every scenario's times.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "auvplan/error.hpp"
 #include "auvplan/scenarios.hpp"
+#include "scenarios/robust_refiner.hpp"
 
 namespace auvplan {
 namespace {
+
+// Labels per node when evaluate chooses a route's profiles.
+constexpr std::size_t evaluate_label_cap = 64;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -168,9 +173,17 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
 
   PlanResult result;
   if (found.status == SearchStatus::ok) {
-    std::vector<Vec2> route;
-    for (const NodeId v : found.nodes) route.push_back(grid.position(v));
-    result = finish(route, std::vector<int>(found.profiles.begin() + 1, found.profiles.end()), found.times, depart);
+    RobustRoute route{{}, std::vector<int>(found.profiles.begin() + 1, found.profiles.end()), found.times};
+    for (const NodeId v : found.nodes) route.points.push_back(grid.position(v));
+    PlanStats refine_stats;
+    if (request.refine.value_or(mission_.search.refine)) route = refine(route, depart, refine_stats);
+    result = finish(route.points, route.profiles, route.times, depart);
+    result.stats.refine_seconds = refine_stats.refine_seconds;
+    result.stats.refine_evaluations = refine_stats.refine_evaluations;
+    // The graph route's travel time, as finish() counts it: the latest scenario's.
+    double latest = -infeasible_time;
+    for (std::size_t k = 0; k < K; ++k) latest = std::max(latest, found.times[found.times.size() - K + k]);
+    result.graph_travel_time = latest - depart;
   } else {
     result.mission_name = mission_.name;
     if (mission_.geodetic) result.geo = GeoReference{mission_.geodetic->origin, mission_.geodetic->start_epoch};
@@ -214,6 +227,53 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   return result;
 }
 
+RobustSearchOutcome ScenarioPlanner::route_profiles(const std::vector<Vec2>& positions, double depart,
+                                                    TraverseCounters* counters, std::size_t max_labels) const {
+  const ChainGraph chain(positions.size());
+  const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(traversers(), ExecutorConfig{});
+  executor->begin_search(positions);
+  RobustSearchOptions search;
+  search.objective = mission_.scenarios->objective;
+  search.weights = weights_;
+  search.profiles = profiles().size();
+  search.max_labels_per_node = max_labels;
+  const std::vector<double> departs(planners_.size(), depart);
+  RobustSearchOutcome found =
+      robust_search(chain, 0, static_cast<NodeId>(positions.size() - 1), departs, *executor, search);
+  if (counters) *counters = executor->counters();
+  return found;
+}
+
+RobustRoute ScenarioPlanner::refine(const RobustRoute& graph, double depart, PlanStats& stats) const {
+  const auto t_refine = std::chrono::steady_clock::now();
+  const std::size_t K = planners_.size();
+  const WaypointCheck admissible = [this](Vec2 p) {
+    return std::all_of(planners_.begin(), planners_.end(), [p](const auto& planner) { return planner->admissible(p); });
+  };
+  const ProfileChooser choose = [&](const std::vector<Vec2>& points) -> std::optional<RobustRoute> {
+    // Pareto sets along a long chain grow without bound: capped, the choice
+    // is approximate, and kept only where it gains.
+    RobustSearchOutcome found = route_profiles(points, depart, nullptr, 8);
+    if (found.status != SearchStatus::ok) return std::nullopt;
+    return RobustRoute{points, std::vector<int>(found.profiles.begin() + 1, found.profiles.end()),
+                       std::move(found.times)};
+  };
+  // As the single-scenario refinement (Planner::refine): legs down to a
+  // quarter of the grid spacing or a 64th of the distance; the budget in
+  // one-profile flights, 40000 in each scenario.
+  RefineSettings settings;
+  const Vec2 start = graph.points.front();
+  settings.leg_length = std::max(0.25 * mission_.grid.spacing, norm(mission_.goal - start) / 64.0);
+  settings.max_evaluations = 40000 * K;
+  const std::vector<const EdgeTraverser*> all = traversers();
+  RobustRefineStats refine_stats;
+  RobustRoute refined = refine_robust_route(graph, all, mission_.scenarios->objective, weights_, admissible, settings,
+                                            choose, &refine_stats);
+  stats.refine_evaluations = refine_stats.flights;
+  stats.refine_seconds = seconds_since(t_refine);
+  return refined;
+}
+
 PlanResult ScenarioPlanner::evaluate(std::span<const Vec2> waypoints, std::span<const int> profiles,
                                      const EvaluateOptions& options) const {
   const auto t_total = std::chrono::steady_clock::now();
@@ -233,6 +293,7 @@ PlanResult ScenarioPlanner::evaluate(std::span<const Vec2> waypoints, std::span<
 
   std::vector<int> legs(profiles.begin(), profiles.end());
   std::vector<double> times(positions.size() * K, infeasible_time);
+  double lower_bound = infeasible_time;  // of the objective, when the profiles are chosen
   std::uint64_t evaluations = 0;
   TraverseCounters counters;
   if (!legs.empty()) {
@@ -252,20 +313,12 @@ PlanResult ScenarioPlanner::evaluate(std::span<const Vec2> waypoints, std::span<
     }
     evaluations = legs.size() * K;
   } else {
-    // The profiles that minimise the objective on this route: the robust
-    // search on the route alone.
-    const ChainGraph chain(positions.size());
-    const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(traversers(), ExecutorConfig{});
-    executor->begin_search(positions);
-    RobustSearchOptions search;
-    search.objective = mission_.scenarios->objective;
-    search.weights = weights_;
-    search.profiles = P;
-    const std::vector<double> departs(K, depart);
-    const RobustSearchOutcome found =
-        robust_search(chain, 0, static_cast<NodeId>(positions.size() - 1), departs, *executor, search);
-    counters = executor->counters();
+    // Pareto sets along a long route grow without bound (a refined route has
+    // a hundred legs): capped, the choice may miss the best profiles, and the
+    // result's lower_bound says by how much at most.
+    const RobustSearchOutcome found = route_profiles(positions, depart, &counters, evaluate_label_cap);
     evaluations = found.stats.evaluations;
+    lower_bound = found.lower_bound;
     if (found.status == SearchStatus::ok) {
       legs.assign(found.profiles.begin() + 1, found.profiles.end());
       times = found.times;
@@ -298,7 +351,7 @@ PlanResult ScenarioPlanner::evaluate(std::span<const Vec2> waypoints, std::span<
   }
   PlanResult result = finish(positions, legs, times, depart);
   if (result.status != SearchStatus::ok) result.scenarios->no_route_scenario = result.scenarios->legs_scenario;
-  result.scenarios->lower_bound = result.scenarios->value;
+  result.scenarios->lower_bound = std::min(result.scenarios->value, lower_bound);
   result.stats.algorithm = "evaluate";
   result.stats.edges_evaluated = evaluations;
   result.stats.profile_evaluations = counters.profile_evaluations;
