@@ -23,6 +23,7 @@ add_library(auvplan_core STATIC
   grid/grid.cpp
   bounds/graph_bounds.cpp
   search/time_dependent_search.cpp
+  scenarios/robust_refiner.cpp
   scenarios/robust_search.cpp
   scenarios/scenario_executor.cpp
   scenarios/scenario_planner.cpp
