@@ -168,7 +168,9 @@ PyResult plan(const Mission& given, const std::vector<std::string>& current, con
     }
     if (mission.scenarios) {
       if (!o.from.empty()) throw InputError("--from: replanning is not available for missions with <scenarios>");
-      const ScenarioPlanner planner(mission);
+      Mission m = mission;
+      if (o.refine) m.search.refine = *o.refine;
+      const ScenarioPlanner planner(std::move(m));
       PlanRun run = run_plan_scenarios(planner, config, replanning_request(planner.scenario(0), "", o.at).depart_time,
                                        o.depart_window, static_cast<std::size_t>(o.max_labels));
       finish_plan_result(planner.scenario(0), run.result, std::nullopt, config,

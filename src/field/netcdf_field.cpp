@@ -302,7 +302,8 @@ Vec2 NetcdfField::column_mean(std::size_t column, double z_top, double z_bottom)
   return {(b.x - a.x) * inv, (b.y - a.y) * inv};
 }
 
-Vec2 NetcdfField::evaluate(double x, double y, double z_top, double z_bottom, double t, bool point) const noexcept {
+template <class ColumnValue>
+Vec2 NetcdfField::interpolate(double x, double y, double t, ColumnValue&& column_value_at) const noexcept {
   constexpr Vec2 none{nan, nan};
   Stencil st;
   std::size_t r0 = 0;
@@ -310,12 +311,6 @@ Vec2 NetcdfField::evaluate(double x, double y, double z_top, double z_bottom, do
   double w0 = 0.0;
   double w1 = 0.0;
   if (!time_weights(t, r0, w0, r1, w1) || !stencil(x, y, st)) return none;
-  if (z_bottom < z_top) std::swap(z_top, z_bottom);
-  if (!point && !(z_bottom - z_top > 1e-6)) {
-    point = true;
-    z_top = 0.5 * (z_top + z_bottom);
-  }
-  if (std::isnan(z_top) || std::isnan(z_bottom)) return none;
   const std::size_t nodes = ni_ * nj_;
   Vec2 acc{0.0, 0.0};
   for (int rec = 0; rec < 2; ++rec) {
@@ -323,14 +318,25 @@ Vec2 NetcdfField::evaluate(double x, double y, double z_top, double z_bottom, do
     if (wt == 0.0) continue;
     const std::size_t base = (rec == 0 ? r0 : r1) * nodes;
     for (int k = 0; k < st.n; ++k) {
-      const std::size_t column = base + st.node[k];
-      const Vec2 value = point ? column_value(column, z_top) : column_mean(column, z_top, z_bottom);
+      const Vec2 value = column_value_at(base + st.node[k]);
       const double w = wt * st.weight[k];
       acc.x += w * value.x;
       acc.y += w * value.y;
     }
   }
   return acc;
+}
+
+Vec2 NetcdfField::evaluate(double x, double y, double z_top, double z_bottom, double t, bool point) const noexcept {
+  if (z_bottom < z_top) std::swap(z_top, z_bottom);
+  if (!point && !(z_bottom - z_top > 1e-6)) {
+    point = true;
+    z_top = 0.5 * (z_top + z_bottom);
+  }
+  if (std::isnan(z_top) || std::isnan(z_bottom)) return Vec2{nan, nan};
+  return interpolate(x, y, t, [&](std::size_t column) {
+    return point ? column_value(column, z_top) : column_mean(column, z_top, z_bottom);
+  });
 }
 
 std::vector<Vec2> NetcdfField::column_band_means(double z_top, double z_bottom) const {
@@ -345,28 +351,8 @@ std::vector<Vec2> NetcdfField::column_band_means(double z_top, double z_bottom) 
 }
 
 Vec2 NetcdfField::band_mean_tabulated(double x, double y, double t, const Vec2* table) const noexcept {
-  // evaluate() with column_mean replaced by the table: keep the two in step.
-  constexpr Vec2 none{nan, nan};
-  Stencil st;
-  std::size_t r0 = 0;
-  std::size_t r1 = 0;
-  double w0 = 0.0;
-  double w1 = 0.0;
-  if (!time_weights(t, r0, w0, r1, w1) || !stencil(x, y, st)) return none;
-  const std::size_t nodes = ni_ * nj_;
-  Vec2 acc{0.0, 0.0};
-  for (int rec = 0; rec < 2; ++rec) {
-    const double wt = rec == 0 ? w0 : w1;
-    if (wt == 0.0) continue;
-    const std::size_t base = (rec == 0 ? r0 : r1) * nodes;
-    for (int k = 0; k < st.n; ++k) {
-      const Vec2 value = table[base + st.node[k]];
-      const double w = wt * st.weight[k];
-      acc.x += w * value.x;
-      acc.y += w * value.y;
-    }
-  }
-  return acc;
+  // evaluate() with column_mean replaced by the table.
+  return interpolate(x, y, t, [table](std::size_t column) { return table[column]; });
 }
 
 Vec2 NetcdfField::velocity(double x, double y, double z, double t) const { return evaluate(x, y, z, z, t, true); }

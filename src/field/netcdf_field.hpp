@@ -192,6 +192,9 @@ class NetcdfField final : public CurrentField {
   [[nodiscard]] Vec2 column_mean(std::size_t column, double z_top, double z_bottom) const noexcept;
   [[nodiscard]] Vec2 column_value(std::size_t column, double z) const noexcept;
   [[nodiscard]] Vec2 evaluate(double x, double y, double z_top, double z_bottom, double t, bool point) const noexcept;
+  /// The stencil's and the two records' weighted sum of a value per column.
+  template <class ColumnValue>
+  [[nodiscard]] Vec2 interpolate(double x, double y, double t, ColumnValue&& column_value_at) const noexcept;
 
   // Loaded box: ni_ x nj_ nodes, node index j * ni_ + i.
   std::size_t ni_ = 0, nj_ = 0, nlev_ = 0, nrec_ = 0;
