@@ -86,42 +86,6 @@ std::unique_ptr<ProgressReporter> make_progress(const Planner& planner, const Pl
 }
 
 
-// A route file (any format evaluate reads) in the mission's frame.
-struct RouteFile {
-  RouteWaypoints route;
-  std::vector<Vec2> waypoints;           // from the mission's start when the file omits it
-  std::vector<std::size_t> source_lines;  // of each waypoint (0: the mission's start)
-  std::optional<PlanResult> planned;     // a result XML planned in this mission's frame
-};
-
-RouteFile read_route_file(const Mission& mission, const std::string& path) {
-  RouteFile file;
-  // Read once: a FIFO or standard input cannot be read twice.
-  const std::string text = read_input_file(path, "route file", max_text_input_bytes, true);
-  file.route = parse_route(text, path);
-  std::optional<LocalFrame> frame;
-  if (mission.geodetic) frame.emplace(mission.geodetic->origin.lon, mission.geodetic->origin.lat);
-  file.waypoints = route_frame_positions(file.route, frame ? &*frame : nullptr);
-  file.source_lines = file.route.lines;
-  if (file.route.format == "result_xml") {
-    // A result planned in this mission's frame is flown on its own frame
-    // coordinates, so re-evaluating it reproduces it bit for bit.
-    PlanResult planned = parse_result_xml(text, path);
-    const bool same_frame = planned.geo.has_value() == mission.geodetic.has_value() &&
-                            (!planned.geo || (planned.geo->origin.lon == mission.geodetic->origin.lon &&
-                                              planned.geo->origin.lat == mission.geodetic->origin.lat));
-    if (same_frame) {
-      file.waypoints = route_positions(planned);
-      file.planned = std::move(planned);
-    }
-  }
-  if (!file.route.includes_start) {
-    file.waypoints.insert(file.waypoints.begin(), mission.start);
-    file.source_lines.insert(file.source_lines.begin(), 0);
-  }
-  return file;
-}
-
 // --previous: the rest of the route being flown from the replanning start.
 std::vector<Vec2> previous_rest(const Mission& mission, const PlanOptions& o, Vec2 from) {
   // Exports round positions (a goto file to 1e-4 minutes, about 0.2 m): a
@@ -245,24 +209,6 @@ void print_scenarios(const PlanResult& result) {
       std::cout << "cannot be flown\n";
     }
   }
-}
-// The guidance an evaluation flies: --guidance over the mission's element
-// (whose parameters are kept), nullopt for the ideal model.
-std::optional<GuidanceConfig> evaluate_guidance(const Mission& mission, const std::string& option) {
-  GuidanceConfig g = mission.guidance.value_or(GuidanceConfig{});
-  if (!option.empty()) {
-    if (option == "slocum") {
-      g.model = GuidanceModel::slocum;
-    } else if (option != "ideal") {
-      throw InputError("--guidance " + option + ": unknown guidance model (known: slocum ideal)");
-    } else {
-      g.model = GuidanceModel::ideal;
-    }
-  } else if (!mission.guidance) {
-    return std::nullopt;
-  }
-  if (g.model == GuidanceModel::ideal) return std::nullopt;
-  return g;
 }
 
 void print_guided(const Mission& mission, const GuidedFlight& f) {
@@ -483,53 +429,20 @@ struct EvaluateCliOptions {
 int run_evaluate(const EvaluateCliOptions& o) {
   if (o.straight == !o.route.empty()) throw InputError("evaluate: give either a ROUTE file or --straight");
   check_outputs(o.output, o.exports);
-  Mission read = read_mission(o.mission);
-  std::unique_ptr<ScenarioPlanner> scenarios;
-  if (read.scenarios) {
-    scenarios = std::make_unique<ScenarioPlanner>(read);
-    read = scenario_mission(read, 0);  // the first scenario checks and reads the route
-  }
-  const Planner planner(std::move(read));
-  const Mission& mission = planner.mission();
-  std::vector<int> committed;  // a result's own profiles, flown in every scenario
-  check_exports(mission.geodetic.has_value(), o.exports);
-  std::vector<Vec2> waypoints;
-  EvaluateOptions options;
-  if (o.straight) {
-    waypoints = straight_line(mission);  // the library's, as plan's straight_travel_time
-    options.source = "--straight";
-  } else {
-    RouteFile file = read_route_file(mission, o.route);
-    waypoints = std::move(file.waypoints);
-    options.source = o.route;
-    options.source_lines = std::move(file.source_lines);
-    if (file.planned) {
-      // Its profiles are committed when they index the same table.
-      const PlanResult& planned = *file.planned;
-      bool same_table = planned.profiles.size() == planner.profiles().size();
-      for (std::size_t p = 0; same_table && p < planned.profiles.size(); ++p) {
-        same_table = planned.profiles[p].climb_to == planner.profiles()[p].climb_to &&
-                     planned.profiles[p].dive_to == planner.profiles()[p].dive_to;
-      }
-      for (const Leg& leg : planned.legs) same_table = same_table && leg.profile >= 0;
-      if (same_table && file.route.includes_start) {
-        for (const Leg& leg : planned.legs) committed.push_back(leg.profile);
-      }
-    }
-  }
-  if (!o.profile.empty()) {
-    const auto [top, bottom] = parse_option_band("--profile", o.profile);
-    options.fixed_profile = DiveProfile{top, bottom};
-  }
-  PlanOptions as_plan;
-  as_plan.at = o.at;
-  options.depart_time = base_request(planner, as_plan).depart_time;
-  const std::optional<GuidanceConfig> guidance = evaluate_guidance(mission, o.guidance);
-  if (guidance && scenarios) throw InputError("--guidance slocum: not available for missions with <scenarios>");
-  const PlanResult result =
-      scenarios ? scenarios->evaluate(waypoints, committed, options) : planner.evaluate(waypoints, options);
-  std::optional<GuidedFlight> guided;
-  if (guidance) guided = fly_plan(planner, result, *guidance);
+  const Mission read = read_mission(o.mission);
+  check_exports(read.geodetic.has_value(), o.exports);
+  EvaluateRequest request;
+  request.route = o.route;
+  request.straight = o.straight;
+  request.profile = o.profile;
+  request.at = o.at;
+  request.guidance = o.guidance;
+  const EvaluateRun run = auvplan::run_evaluate(read, request);
+  const PlanResult& result = run.result;
+  const std::optional<GuidedFlight>& guided = run.guided;
+  const std::optional<GuidanceConfig>& guidance = run.guidance;
+  // Times print in the mission's clock (its first scenario's, for <scenarios>).
+  const Mission mission = read.scenarios ? scenario_mission(read, 0) : read;
   write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
   if (o.json) {
     std::cout << (guided ? guided_result_json(result, *guided, guided_route(result), *guidance) : result_json(result));

@@ -51,6 +51,7 @@ add_library(auvplan_core STATIC
   guidance/guided_flight.cpp
   guidance/mission_guidance.cpp
   guidance/flyable_list.cpp
+  run/evaluate_run.cpp
   run/plan_run.cpp
   io/forecast_description.cpp
 )

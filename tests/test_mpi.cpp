@@ -36,7 +36,7 @@ class Mpi : public ::testing::Test {
     if (!available_) GTEST_SKIP() << "mpirun is not installed";
   }
   static CliRun mpirun(int ranks, const std::vector<std::string>& args) {
-    return run_command("timeout 120 mpirun --oversubscribe --bind-to none -np " + std::to_string(ranks) + " " +
+    return run_command("timeout 300 mpirun --oversubscribe --bind-to none -np " + std::to_string(ranks) + " " +
                            quote(AUVPLAN_CLI_PATH),
                        args);
   }

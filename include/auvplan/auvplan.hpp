@@ -20,6 +20,7 @@
 #include "auvplan/progress.hpp"
 #include "auvplan/scenarios.hpp"
 #include "auvplan/refine.hpp"
+#include "auvplan/evaluate_run.hpp"
 #include "auvplan/run.hpp"
 #include "auvplan/search.hpp"
 #include "auvplan/times.hpp"

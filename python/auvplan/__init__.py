@@ -26,7 +26,7 @@ OutputError = _auvplan.OutputError
 WorkerError = _auvplan.WorkerError
 """A parallel worker failed (the CLI's exit code 5)."""
 
-__all__ = ["Mission", "Result", "plan", "profiles", "sample", "describe", "Error", "InputError", "OutputError",
+__all__ = ["Mission", "Result", "plan", "evaluate", "profiles", "sample", "describe", "Error", "InputError", "OutputError",
            "WorkerError", "__version__"]
 
 
@@ -176,6 +176,42 @@ def plan(mission, *, current=None, executor: str = "serial", workers: int = 1, l
     options.at = "" if at is None else _time_text(at)
     options.max_labels = int(max_labels)
     return Result(_auvplan.plan(m._native, cur.files, options, progress))
+
+
+def evaluate(mission, route=None, *, current=None, straight: bool = False, profile=None, guidance=None,
+             at=None) -> Result:
+    """Re-simulates a given route, as `auvplan evaluate` does.
+
+    mission: a Mission, a mission file path or XML text.
+    route: a route file (result XML, goto .ma, CSV, GeoJSON, GPX, KML, NetCDF:
+        any format `auvplan evaluate` reads), or a sequence of (x, y) waypoints in
+        the mission's frame (m for geodetic missions, the first one the start).
+    current: replaces the mission's <current>, as for plan().
+    straight: fly the straight line from start to goal instead (no route).
+    profile: (climb_to, dive_to) in m: every leg on this band; None: each leg's best.
+    guidance: "slocum" or "ideal": fly the route as a Slocum's guidance would
+        (docs/guidance.md); None: the mission's <guidance> element, if any.
+    at: depart at this time (as for plan()); None: the mission's start time.
+
+    Returns a Result (its to_dict() the CLI's --json document, with `guidance`,
+    `surfacings` and `track` when a guidance model flies it); status "no_route"
+    when a leg cannot be flown. Raises InputError.
+    """
+    if straight == (route is not None):
+        raise InputError("evaluate: give either a route or straight=True")
+    m = _mission(mission)
+    cur = _Current(current)
+    path = ""
+    points = []
+    if isinstance(route, (str, os.PathLike)):
+        path = os.fspath(route)
+    elif route is not None:
+        points = [(float(p[0]), float(p[1])) for p in route]
+        if len(points) < 2:
+            raise InputError("evaluate: a route needs at least two waypoints")
+    band = "" if profile is None else f"{float(profile[0])!r}:{float(profile[1])!r}"
+    return Result(_auvplan.evaluate(m._native, cur.files, path, points, bool(straight), band,
+                                    "" if at is None else _time_text(at), "" if guidance is None else str(guidance)))
 
 
 def profiles(mission) -> list:

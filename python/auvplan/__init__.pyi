@@ -61,6 +61,10 @@ def plan(mission: MissionLike, *, current: CurrentLike | None = None,
          progress: Callable[[dict[str, Any]], None] | None = None,
          from_: str | tuple[float, float] | None = None, at: TimeLike | None = None,
          max_labels: int = 0) -> Result: ...
+def evaluate(mission: MissionLike, route: str | os.PathLike[str] | Sequence[tuple[float, float]] | None = None, *,
+             current: CurrentLike | None = None, straight: bool = False,
+             profile: tuple[float, float] | None = None,  # (climb_to, dive_to) in m
+             guidance: Literal["slocum", "ideal"] | None = None, at: TimeLike | None = None) -> Result: ...
 def profiles(mission: MissionLike) -> list[dict[str, float]]: ...  # climb_to, dive_to in m
 def sample(mission: MissionLike, times: TimeLike | Iterable[TimeLike] | None = None, *,
            current: CurrentLike | None = None, nx: int = 60, ny: int = 40,

@@ -136,6 +136,7 @@ struct PyResult {
   double cpu_seconds = -1.0;
   std::uint64_t started_ns = 0;
   std::uint64_t finished_ns = 0;
+  std::string document;  // evaluate with guidance: its own JSON document (else result_json's)
 };
 
 Mission mission_with_current(const Mission& given, const std::vector<std::string>& current) {
@@ -239,6 +240,26 @@ std::shared_ptr<NetcdfMemoryImage> make_image(const std::vector<std::pair<std::s
   return std::make_shared<NetcdfMemoryImage>(dataset, label);
 }
 
+// evaluate(): the CLI's `auvplan evaluate`, a route file, waypoints or the straight line.
+PyResult evaluate(const Mission& given, const std::vector<std::string>& current, const std::string& route,
+                  const std::vector<std::pair<double, double>>& waypoints, bool straight, const std::string& profile,
+                  const std::string& at, const std::string& guidance) {
+  const Mission mission = mission_with_current(given, current);
+  EvaluateRequest request;
+  request.route = route;
+  for (const auto& [x, y] : waypoints) request.waypoints.push_back({x, y});
+  request.straight = straight;
+  request.profile = profile;
+  request.at = at;
+  request.guidance = guidance;
+  PyResult out;
+  py::gil_scoped_release release;
+  EvaluateRun run = run_evaluate(mission, request);
+  if (run.guided) out.document = guided_result_json(run.result, *run.guided, guided_route(run.result), *run.guidance);
+  out.result = std::move(run.result);
+  return out;
+}
+
 std::string sample(const Mission& given, const std::vector<std::string>& current, const std::vector<double>& times,
                    int nx, int ny, double z_top, double z_bottom) {
   const Mission mission_in = mission_with_current(given, current);
@@ -322,7 +343,9 @@ PYBIND11_MODULE(_auvplan, m) {
   py::class_<PyResult>(m, "Result")
       .def_property_readonly("status", [](const PyResult& r) { return std::string(to_string(r.result.status)); })
       .def_property_readonly("interval_ns", [](const PyResult& r) { return std::make_pair(r.started_ns, r.finished_ns); })
-      .def("json", [](const PyResult& r, int indent) { return result_json(r.result, r.candidates, r.cpu_seconds, indent); },
+      .def("json", [](const PyResult& r, int indent) {
+             return r.document.empty() ? result_json(r.result, r.candidates, r.cpu_seconds, indent) : r.document;
+           },
            py::arg("indent") = 2)
       .def("xml", [](const PyResult& r) { return result_xml(r.result); })
       .def("export", [](const PyResult& r, const std::vector<std::string>& specs, const std::string& output,
@@ -343,6 +366,8 @@ PYBIND11_MODULE(_auvplan, m) {
   m.def("make_image", &make_image, py::arg("dims"), py::arg("variables"), py::arg("attrs"), py::arg("label"));
 
   m.def("plan", &plan, py::arg("mission"), py::arg("current"), py::arg("options"), py::arg("progress"));
+  m.def("evaluate", &evaluate, py::arg("mission"), py::arg("current"), py::arg("route"), py::arg("waypoints"),
+        py::arg("straight"), py::arg("profile"), py::arg("at"), py::arg("guidance"));
   m.def("profiles_json", [](const Mission& mission) {
     py::gil_scoped_release release;
     const Planner planner(mission);

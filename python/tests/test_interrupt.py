@@ -3,7 +3,7 @@ import subprocess
 import sys
 import textwrap
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, mission_variant
 
 SCRIPT = textwrap.dedent("""
     import os, signal, sys, threading
@@ -26,10 +26,13 @@ SCRIPT = textwrap.dedent("""
 def run(tmp_path, mode):
     out = tmp_path / f"route-{mode}.csv"
     script = SCRIPT
+    mission = EXAMPLES / "paper-meandering-jet.xml"
     if mode == "signal-only":
-        # No progress callable: the signal arrives while the plan runs.
-        script = script.replace("try:", "threading.Timer(1.0, os.kill, args=(os.getpid(), signal.SIGINT)).start()\ntry:")
-    proc = subprocess.run([sys.executable, "-c", script, str(EXAMPLES / "paper-meandering-jet.xml"), str(out), mode],
+        # No progress callable: the signal arrives while the plan runs (a finer
+        # grid: seconds of planning however fast the machine).
+        mission = mission_variant(tmp_path, "paper-meandering-jet", spacing=0.05)
+        script = script.replace("try:", "threading.Timer(0.3, os.kill, args=(os.getpid(), signal.SIGINT)).start()\ntry:")
+    proc = subprocess.run([sys.executable, "-c", script, str(mission), str(out), mode],
                           capture_output=True, text=True, timeout=600)
     return proc, out
 
