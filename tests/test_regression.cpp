@@ -18,6 +18,7 @@
 
 #include "auvplan/mission.hpp"
 #include "auvplan/planner.hpp"
+#include "random_missions.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -45,59 +46,12 @@ Mission shipped(const std::string& file) {
 // Dijkstra or A*, one to 20 profiles.
 Mission random_mission(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
   Mission m;
   m.name = "random";
   m.source = "<random>";
-  const double x0 = uniform(-3.0, 1.0);
-  const double y0 = uniform(-4.0, -0.5);
-  m.region = {x0, x0 + uniform(2.0, 8.0), y0, y0 + uniform(2.0, 6.0)};
-  m.grid.sectors = 1 + static_cast<int>(rng() % 4);
-  const double width = m.region.x_max - m.region.x_min;
-  const double height = m.region.y_max - m.region.y_min;
-  m.grid.spacing = std::max(width, height) / uniform(6.0, 20.0);
-  const auto random_point = [&] {
-    Vec2 p{uniform(m.region.x_min, m.region.x_max), uniform(m.region.y_min, m.region.y_max)};
-    if (unit(rng) < 0.4) {
-      const double h = m.grid.spacing;
-      p = {m.region.x_min + std::floor((p.x - m.region.x_min) / h) * h,
-           m.region.y_min + std::floor((p.y - m.region.y_min) / h) * h};
-    }
-    return p;
-  };
-  do {
-    m.start = random_point();
-    m.goal = random_point();
-  } while (auvplan::norm(m.goal - m.start) < 0.3 * std::max(width, height));
-  m.start_time = uniform(0.0, 10.0);
-  m.vehicle.speed = uniform(0.4, 1.5);
+  auvplan::testing::draw_mission_frame(m, rng, 20.0);
   m.search.algorithm = unit(rng) < 0.5 ? auvplan::SearchAlgorithm::astar : auvplan::SearchAlgorithm::dijkstra;
-  const double kind = unit(rng);
-  if (kind < 0.6) {
-    m.current.model = "meandering_jet";
-    m.current.parameters = {{"B0", uniform(0.3, 1.5)}, {"epsilon", uniform(0.0, 0.5)},
-                            {"omega", uniform(0.1, 1.0)}, {"theta", uniform(0.0, 2.0 * std::numbers::pi)},
-                            {"k", uniform(0.3, 1.2)},      {"c", uniform(0.0, 0.3)},
-                            {"W0", uniform(0.0, 0.8)},     {"d", uniform(1.0, 3.0)}};
-  } else if (kind < 0.8) {
-    m.current.model = "uniform";
-    m.current.parameters = {{"u", uniform(-0.5, 0.5)}, {"v", uniform(-0.5, 0.5)},
-                            {"amplitude_u", uniform(0.0, 0.5)}, {"omega", uniform(0.0, 1.0)}};
-  } else {
-    m.current.model = "linear_shear";
-    m.current.parameters = {{"shear", uniform(-0.4, 0.4)}};
-  }
-  const double profiles = unit(rng);
-  if (profiles < 0.3) {
-    m.dive_profiles.reset();
-  } else if (profiles < 0.6) {
-    m.dive_profiles = auvplan::DiveProfileConfig{};  // the paper's 20 profiles
-  } else {
-    auvplan::DiveProfileConfig c;
-    c.n_climb_to_levels = 1 + static_cast<int>(rng() % 3);
-    c.n_dive_to_levels = 1 + static_cast<int>(rng() % 3);
-    m.dive_profiles = c;
-  }
+  auvplan::testing::draw_current_and_profiles(m, rng);
   return m;
 }
 
