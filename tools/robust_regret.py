@@ -4,7 +4,8 @@
 Runs auvplan itself:
 
   auvplan plan MISSION -o robust.xml --json           the robust route
-  auvplan plan MISSION --scenario NAME -o own-N.xml   each scenario's own optimum
+  auvplan plan MISSION --scenario NAME -o own-N.xml   each scenario's own optimum (refined,
+                                                      as the robust route is)
   auvplan evaluate MISSION ROUTE.xml --json           each route flown in every
                                                       scenario, its profiles committed
 
@@ -80,7 +81,7 @@ def main() -> int:
     own = {}
     for i, name in enumerate(scenarios):
         path = out(f"own-{i + 1}.xml")
-        c, t = run([a.auvplan, "plan", a.mission, "-q", "--scenario", name, "--refine", "off", "-o", path, "--json"], ok=(0, 3))
+        c, t = run([a.auvplan, "plan", a.mission, "-q", "--scenario", name, "-o", path, "--json"], ok=(0, 3))
         open(out(f"own-{i + 1}.json"), "w").write(t)
         if c == 0:
             own[name] = json.loads(t)["travel_time"]
