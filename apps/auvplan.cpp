@@ -42,16 +42,8 @@ struct PlanOptions {
   std::string output;
   bool json = false;
   std::string algorithm;
-  std::string executor = "serial";
-  std::string level = "expansion";
-  std::string idle = "busy";
+  ExecutorOptions exec;  // --executor, --level, --workers ... (the library's, run.hpp)
   std::string depart_window;
-  std::string inject_fault;
-  int workers = 0;  // 0: the default for the executor
-  int threads_per_worker = 1;
-  int lookahead = 0;  // 0: auto
-  std::string lookahead_mode;  // empty: auto
-  double worker_timeout_s = 300.0;
   std::string from;                  // replanning: "LON,LAT" (geodetic) or "X,Y"
   std::string at;                    // replanning: ISO UTC (geodetic) or a time (cartesian)
   std::vector<std::string> current;  // replanning: newer forecast files
@@ -111,19 +103,7 @@ PlanRequest base_request(const Planner& planner, const PlanOptions& o) {
   return request;
 }
 
-ExecutorConfig executor_config(const PlanOptions& o) {
-  ExecutorOptions e;
-  e.executor = o.executor;
-  e.level = o.level;
-  e.idle = o.idle;
-  e.inject_fault = o.inject_fault;
-  e.workers = o.workers;
-  e.threads_per_worker = o.threads_per_worker;
-  e.lookahead = o.lookahead;
-  e.lookahead_mode = o.lookahead_mode;
-  e.worker_timeout_s = o.worker_timeout_s;
-  return make_executor_config(e);
-}
+ExecutorConfig executor_config(const PlanOptions& o) { return make_executor_config(o.exec); }
 
 // Plans the mission, or the best departure of the window (the library's run_plan).
 PlanRun plan_with(const Planner& planner, const PlanOptions& o, const ExecutorConfig& config,
@@ -606,30 +586,30 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--json", plan.json, "Print a JSON summary on stdout");
   plan_cmd->add_option("--algorithm", plan.algorithm, "Override the mission's search algorithm")
       ->check(CLI::IsMember({"astar", "dijkstra"}));
-  plan_cmd->add_option("--executor", plan.executor, "serial | threads | mpi | hybrid (mpi ranks running threads)")
+  plan_cmd->add_option("--executor", plan.exec.executor, "serial | threads | mpi | hybrid (mpi ranks running threads)")
       ->check(CLI::IsMember({"serial", "threads", "mpi", "hybrid"}));
-  plan_cmd->add_option("--workers", plan.workers,
+  plan_cmd->add_option("--workers", plan.exec.workers,
                        "Worker threads (threads; default: all cores). Under mpirun the workers are ranks 1..N-1")
       ->check(CLI::Range(1, 4096));
-  plan_cmd->add_option("--threads", plan.threads_per_worker, "Threads in each MPI worker rank (hybrid; default: all cores)")
+  plan_cmd->add_option("--threads", plan.exec.threads_per_worker, "Threads in each MPI worker rank (hybrid; default: all cores)")
       ->check(CLI::Range(1, 4096));
-  plan_cmd->add_option("--level", plan.level, "Parallel level: profiles (the paper's P-TVE) | expansion | missions")
+  plan_cmd->add_option("--level", plan.exec.level, "Parallel level: profiles (the paper's P-TVE) | expansion | missions")
       ->check(CLI::IsMember({"profiles", "expansion", "missions"}));
-  plan_cmd->add_option("--lookahead", plan.lookahead,
+  plan_cmd->add_option("--lookahead", plan.exec.lookahead,
                        "Expansions costed per batch: the expanded node and the next ones in the queue "
                        "(0: auto, 4 for parallel executors at the expansion level, else 1)")
       ->check(CLI::Range(0, max_lookahead));
-  plan_cmd->add_option("--lookahead-mode", plan.lookahead_mode,
+  plan_cmd->add_option("--lookahead-mode", plan.exec.lookahead_mode,
                        "batch: a batch per node without costs, waited for whole | window: keep the next nodes "
                        "submitted, wait only for the settled one (default: window for mpi and hybrid at the "
                        "expansion level, else batch)")
       ->check(CLI::IsMember({"batch", "window"}));
-  plan_cmd->add_option("--idle", plan.idle, "Idle MPI workers: busy (blocking receive) | sleep:MS (probe, sleep MS ms)");
+  plan_cmd->add_option("--idle", plan.exec.idle, "Idle MPI workers: busy (blocking receive) | sleep:MS (probe, sleep MS ms)");
   plan_cmd->add_option("--depart-window", plan.depart_window,
                        "START:END:STEP: plan every departure START, START+STEP, ... <= END and keep the least travel "
                        "time; each an ISO UTC time, a duration (90s, 30min, 6h, 2d) or a number in the mission's "
                        "time unit (s for geodetic and netcdf missions)");
-  plan_cmd->add_option("--worker-timeout", plan.worker_timeout_s, "Seconds without an answer before a worker is lost");
+  plan_cmd->add_option("--worker-timeout", plan.exec.worker_timeout_s, "Seconds without an answer before a worker is lost");
   plan_cmd->add_option("--from", plan.from, "Replan from here: LON,LAT (geodetic missions) or X,Y");
   plan_cmd->add_option("--at", plan.at,
                        "Replan departing at this time: ISO 8601 UTC, a duration from the mission's time 0 (6h) or a "
@@ -658,7 +638,7 @@ int main(int argc, char** argv) {
                        "(auvplan --formats, docs/exports.md)");
   plan_cmd->add_option("--max-waypoints", plan.max_waypoints, "Most waypoints per Slocum goto file")
       ->check(CLI::Range(1, 1000));
-  plan_cmd->add_option("--inject-fault", plan.inject_fault, "Test only: throw:N | hang:N | exit:N in worker 1 after N tasks")
+  plan_cmd->add_option("--inject-fault", plan.exec.inject_fault, "Test only: throw:N | hang:N | exit:N in worker 1 after N tasks")
       ->group("");
 
   EvaluateCliOptions evaluate;
