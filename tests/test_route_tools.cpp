@@ -686,3 +686,30 @@ TEST(ExportRoundTrip, GotoFilesEvaluateToThePlannedTimes) {
     EXPECT_LE(relative(p.at("arrival_time").get<double>(), want), 1e-5);
   }
 }
+
+// Regression (found by fuzz_route_geojson): a member of the wrong JSON type where
+// the reader looks for a string ("type" of a geometry, the crs "name", the
+// "frame" property) escaped as nlohmann's type_error and aborted the tool.
+TEST(BadRoutes, GeoJsonMembersOfTheWrongTypeAreInputErrors) {
+  const auto rejected = [](const std::string& text) {
+    try {
+      (void)auvplan::parse_route(text, "wrong_type.geojson");
+    } catch (const auvplan::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_TRUE(contains(rejected(R"({"type":"Feature","geometry":{"type":5}})"), "not a LineString"));
+  EXPECT_TRUE(contains(rejected(R"({"type":"FeatureCollection","features":[{"geometry":{"type":[1]}}]})"),
+                       "no Feature with a LineString"));
+  // Wrong-typed optional members are ignored: the route reads as geodetic.
+  const std::string line = R"("geometry":{"type":"LineString","coordinates":[[14.5,67.5],[14.6,67.6]]})";
+  const auvplan::RouteWaypoints crs = auvplan::parse_route(
+      R"({"type":"FeatureCollection","crs":{"properties":{"name":7}},"features":[{"type":"Feature",)" + line + "}]}",
+      "crs.geojson");
+  EXPECT_TRUE(crs.geodetic);
+  const auvplan::RouteWaypoints frame =
+      auvplan::parse_route(R"({"type":"Feature","properties":{"frame":true},)" + line + "}", "frame.geojson");
+  EXPECT_TRUE(frame.geodetic);
+  EXPECT_EQ(frame.size(), 2u);
+}

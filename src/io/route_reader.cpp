@@ -237,6 +237,13 @@ class JsonWithLines {
   std::map<std::string, std::size_t> lines_;
 };
 
+// A member's text, or "" where it is absent or not a string (json::value would throw a type_error).
+std::string string_member(const nlohmann::json& object, const char* key) {
+  if (!object.is_object()) return {};
+  const auto it = object.find(key);
+  return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 RouteWaypoints from_geojson(const std::string& text, const std::string& path) {
   const JsonWithLines doc(text, path);
   const nlohmann::json& j = doc.json();
@@ -252,7 +259,7 @@ RouteWaypoints from_geojson(const std::string& text, const std::string& path) {
   const std::string type = j["type"].get<std::string>();
   const auto is_line_feature = [](const nlohmann::json& f) {
     return f.is_object() && f.contains("geometry") && f["geometry"].is_object() &&
-           f["geometry"].value("type", std::string()) == "LineString";
+           string_member(f["geometry"], "type") == "LineString";
   };
   bool local = false;
   if (type == "FeatureCollection") {
@@ -267,7 +274,7 @@ RouteWaypoints from_geojson(const std::string& text, const std::string& path) {
     if (!feature) fail("/features", "no Feature with a LineString geometry");
     if (j.contains("crs") && j["crs"].is_object() && j["crs"].contains("properties") &&
         j["crs"]["properties"].is_object() &&
-        j["crs"]["properties"].value("name", std::string()) == "auvplan:local-frame") {
+        string_member(j["crs"]["properties"], "name") == "auvplan:local-frame") {
       local = true;
     }
   } else if (type == "Feature") {
@@ -285,7 +292,7 @@ RouteWaypoints from_geojson(const std::string& text, const std::string& path) {
     geometry_pointer = base + "/geometry";
     if (feature->contains("properties") && (*feature)["properties"].is_object()) {
       properties = &(*feature)["properties"];
-      if (properties->value("frame", std::string()) == "local") local = true;
+      if (string_member(*properties, "frame") == "local") local = true;
     }
   }
   const std::string coords_pointer = geometry_pointer + "/coordinates";
