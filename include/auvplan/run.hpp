@@ -7,10 +7,12 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "auvplan/export.hpp"
+#include "auvplan/guidance.hpp"
 #include "auvplan/parallel.hpp"
 #include "auvplan/planner.hpp"
 #include "auvplan/scenarios.hpp"
@@ -62,16 +64,41 @@ struct PlanRun {
 
 /// A mission with <scenarios>: the robust route, or the best of a departure
 /// window (departures compete on the objective minus the departure).
-/// `depart_time` overrides the mission's start time (time units).
+/// `depart_time` overrides the mission's start time (time units). `progress`
+/// (may be null) is called during each robust search (on_progress counts
+/// labels) and before each departure of a window (on_search); an exception it
+/// throws, such as Cancelled, stops the plan.
 [[nodiscard]] PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
                                          std::optional<double> depart_time, const std::string& depart_window,
-                                         std::size_t max_labels_per_node);
+                                         std::size_t max_labels_per_node, SearchProgress* progress = nullptr);
 
 /// Completes a result as `auvplan plan` reports it: the straight line from
 /// `start` (the mission's when empty; not for results over scenarios), the
 /// executor, level and workers in the stats, and the run's wall time (s).
 void finish_plan_result(const Planner& planner, PlanResult& result, std::optional<Vec2> start,
                         const ExecutorConfig& config, double total_seconds);
+
+/// What `auvplan plan` does with a mission's <guidance> (docs/guidance.md): the
+/// planned route flown by the guidance model, the waypoint list chosen for how
+/// the glider flies (choose_flyable_list) and that list flown by the ideal
+/// vehicle, which is what the exports write, with the options the guidance sets.
+struct GuidedPlan {
+  GuidanceConfig config;
+  FlyableList flyable;
+  GuidedFlight route_flight;    // the planned route itself, guided
+  PlanResult exported;          // the flyable list flown by the ideal vehicle: what the exports write
+  ExportOptions export_options; // list_when_wpt_dist_m, guided_model, guided_arrivals (max_waypoints is the caller's)
+};
+/// nullopt without a route, for results over scenarios, without <guidance> or
+/// with the ideal model (the exports then write the planned route).
+[[nodiscard]] std::optional<GuidedPlan> plan_guidance(const Planner& planner, const PlanResult& result);
+/// The `auvplan plan --json` document of a guided plan (with its trailing
+/// newline): guided_result_json of the chosen list, its `guidance` block adding
+/// ideal_travel_time, best_travel_time, lists_tried, route_travel_time (null when
+/// the planned route flown guided misses the goal) and route_surfacings.
+[[nodiscard]] std::string guided_plan_json(const PlanResult& result, const GuidedPlan& guided,
+                                           std::span<const DepartureCandidate> departures, double cpu_seconds,
+                                           int indent = 2);
 
 /// Rejects FORMAT:PATH export specs a mission cannot satisfy (geodetic-only formats
 /// of a cartesian mission), before anything runs. Throws InputError.

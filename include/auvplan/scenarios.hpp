@@ -63,6 +63,10 @@ struct RobustSearchOptions {
   /// key among the new one and the node's unexpanded ones, is discarded, and
   /// the outcome's lower_bound says how much better the optimum may be.
   std::size_t max_labels_per_node = 0;
+  /// Called every 64 labels expanded (on_progress: labels expanded, graph
+  /// nodes) on the search's thread; an exception it throws (Cancelled) stops
+  /// the search. Null: none.
+  SearchProgress* progress = nullptr;
 };
 
 struct RobustSearchStats {
@@ -135,6 +139,9 @@ struct ScenarioRequest {
   /// Overrides the mission's <search refine>: refine the robust graph route
   /// (free waypoints, one profile per leg in every scenario; never worse).
   std::optional<bool> refine;
+  /// The robust search's progress (RobustSearchOptions::progress), also given
+  /// to the single-scenario plans the robust plan runs; null: none.
+  SearchProgress* progress = nullptr;
 };
 
 /// Plans a mission with <scenarios>. Builds one Planner per scenario (each

@@ -121,7 +121,7 @@ PlanRun run_plan_local(const Planner& planner, const PlanRequest& base, const Ex
 
 PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
                            std::optional<double> depart_time, const std::string& depart_window,
-                           std::size_t max_labels_per_node) {
+                           std::size_t max_labels_per_node, SearchProgress* progress) {
   if (config.level != ParallelLevel::expansion) {
     throw InputError(std::string("--level ") + to_string(config.level) +
                      ": missions with <scenarios> run at the expansion level");
@@ -131,13 +131,18 @@ PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig&
   request.executor = executor.get();
   request.max_labels_per_node = max_labels_per_node;
   request.depart_time = depart_time;
+  request.progress = progress;
   PlanRun run;
   if (depart_window.empty()) {
     run.result = planner.plan(request);
     return run;
   }
   bool have = false;
-  for (const double t : departure_times(parse_departure_window(depart_window, mission_clock(planner.mission())))) {
+  const std::vector<double> departures =
+      departure_times(parse_departure_window(depart_window, mission_clock(planner.mission())));
+  for (std::size_t i = 0; i < departures.size(); ++i) {
+    const double t = departures[i];
+    if (progress) progress->on_search(i + 1, departures.size());
     request.depart_time = t;
     PlanResult r = planner.plan(request);
     const double travel = r.status == SearchStatus::ok ? r.scenarios->value - t : infeasible_time;

@@ -177,6 +177,9 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     const NodeId u = top.node;
     labels[top.label].expanded = true;
     ++stats.labels_expanded;
+    if (options.progress && (stats.labels_expanded & 63u) == 0) {
+      options.progress->on_progress(stats.labels_expanded, graph.node_count());
+    }
     own.assign(arrivals.begin() + static_cast<std::ptrdiff_t>(top.label * K),
                arrivals.begin() + static_cast<std::ptrdiff_t>((top.label + 1) * K));
     const std::size_t degree = graph.out_edges(u, heads);

@@ -127,6 +127,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   options.weights = weights_;
   options.profiles = profiles().size();
   options.max_labels_per_node = request.max_labels_per_node;
+  options.progress = request.progress;
   if (mission_.search.algorithm == SearchAlgorithm::astar) {
     // As the plain search: the graph bound of bounds.hpp, per scenario.
     options.lower_bounds.resize(grid.node_count() * K);
@@ -155,6 +156,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     for (std::size_t j = 0; j < K && !(options.incumbent < infeasible_time); ++j) {
       PlanRequest single;
       single.depart_time = depart;
+      single.progress = request.progress;
       const PlanResult own = planners_[j]->plan(single);
       if (own.status != SearchStatus::ok) break;  // then no robust route exists either
       const std::vector<Vec2> route = route_positions(own);
@@ -197,6 +199,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     for (std::size_t k = 0; k < K && summary.no_route_scenario.empty(); ++k) {
       PlanRequest single;
       single.depart_time = depart;
+      single.progress = request.progress;
       if (planners_[k]->plan(single).status != SearchStatus::ok) {
         summary.no_route_scenario = mission_.scenarios->scenarios[k].name;
       }
