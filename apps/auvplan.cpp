@@ -213,34 +213,11 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
   }
   // With <guidance>, the exports write the list chosen for how the glider flies.
   const Mission& mission = planner.mission();
-  std::optional<FlyableList> flyable;
-  std::optional<GuidedFlight> route_flight;
-  PlanResult exported;
-  ExportOptions export_options;
-  if (result.status == SearchStatus::ok && !result.scenarios && mission.guidance &&
-      mission.guidance->model != GuidanceModel::ideal) {
-    route_flight = fly_plan(planner, result, *mission.guidance);
-    flyable = choose_flyable_list(planner, result, *mission.guidance);
-    EvaluateOptions eo;
-    eo.depart_time = result.depart_time;
-    eo.source = "flyable list";
-    exported = planner.evaluate(flyable->waypoints, eo);
-    export_options.list_when_wpt_dist_m = mission.guidance->waypoint_radius;
-    export_options.guided_model = to_string(mission.guidance->model);
-    for (const WaypointArrival& a : flyable->flight.arrivals) export_options.guided_arrivals.push_back(a.time);
-  }
-  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), flyable ? exported : result,
-                 o.exports, o.max_waypoints, export_options);
-  if (o.json && flyable) {
-    nlohmann::json j = nlohmann::json::parse(
-        guided_result_json(result, flyable->flight, flyable->route, *mission.guidance, candidates, cpu_seconds));
-    j["guidance"]["ideal_travel_time"] = flyable->ideal_travel_time;
-    j["guidance"]["best_travel_time"] = flyable->best_travel_time;
-    j["guidance"]["lists_tried"] = flyable->lists_tried;
-    j["guidance"]["route_travel_time"] =
-        route_flight->reached ? nlohmann::json(route_flight->travel_time) : nlohmann::json();
-    j["guidance"]["route_surfacings"] = route_flight->surfacings.size();
-    std::cout << j.dump(2) << "\n";
+  const std::optional<GuidedPlan> guided = plan_guidance(planner, result);
+  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), guided ? guided->exported : result,
+                 o.exports, o.max_waypoints, guided ? guided->export_options : ExportOptions{});
+  if (o.json && guided) {
+    std::cout << guided_plan_json(result, *guided, candidates, cpu_seconds);
   } else if (o.json) {
     std::cout << result_json(result, candidates, cpu_seconds);
   } else {
@@ -259,13 +236,13 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
     }
     print_previous_route(planner.mission(), result);
     print_straight_line(planner.mission(), result);
-    if (flyable) {
-      std::cout << "export for " << to_string(mission.guidance->model) << " guidance: " << flyable->waypoints.size() - 1
-                << " waypoints; ";
-      print_guided(mission, flyable->flight);
-      if (route_flight->reached) {
-        std::cout << "  (the planned route itself, guided: " << duration_text(mission, route_flight->travel_time)
-                  << ", " << route_flight->surfacings.size() << " surfacings)\n";
+    if (guided) {
+      std::cout << "export for " << to_string(guided->config.model) << " guidance: "
+                << guided->flyable.waypoints.size() - 1 << " waypoints; ";
+      print_guided(mission, guided->flyable.flight);
+      if (guided->route_flight.reached) {
+        std::cout << "  (the planned route itself, guided: " << duration_text(mission, guided->route_flight.travel_time)
+                  << ", " << guided->route_flight.surfacings.size() << " surfacings)\n";
       }
     }
   }

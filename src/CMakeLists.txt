@@ -52,6 +52,7 @@ add_library(auvplan_core STATIC
   guidance/mission_guidance.cpp
   guidance/flyable_list.cpp
   run/evaluate_run.cpp
+  run/guided_plan.cpp
   run/plan_run.cpp
   io/forecast_description.cpp
 )
