@@ -26,7 +26,7 @@ OutputError = _auvplan.OutputError
 WorkerError = _auvplan.WorkerError
 """A parallel worker failed (the CLI's exit code 5)."""
 
-__all__ = ["Mission", "Result", "plan", "evaluate", "profiles", "sample", "describe", "Error", "InputError", "OutputError",
+__all__ = ["Mission", "Result", "plan", "evaluate", "read_result", "profiles", "sample", "describe", "Error", "InputError", "OutputError",
            "WorkerError", "__version__"]
 
 
@@ -157,10 +157,15 @@ def plan(mission, *, current=None, executor: str = "serial", workers: int = 1, l
         keep the least travel time; times as for `at`, step a duration ("6h") or seconds.
     progress: called with a dict {"stage": "search"|"refine"|"departure"|"departures", ...}
         from the planning thread; an exception it raises stops the plan and is re-raised.
+        Missions with <scenarios> report their robust search too ("search": "expanded"
+        counts labels, every 64), so they can be stopped partway as well.
     from_: replan from "LON,LAT" (geodetic) or "X,Y"; at: depart at this time.
     max_labels: missions with <scenarios>: labels kept per node (0: exact).
 
-    Returns a Result: status "no_route" (not an exception) when no route exists.
+    Returns a Result: status "no_route" (not an exception) when no route exists. With a
+    <guidance> element (docs/guidance.md) the result holds the waypoint list chosen for
+    how the glider flies, as `auvplan plan` does: to_dict() has its "guidance" block and
+    export() / to_kml() / to_geojson() write that list.
     Raises InputError, OutputError, WorkerError; Ctrl-C stops the plan (KeyboardInterrupt).
     The GIL is released while planning.
     """
@@ -214,6 +219,13 @@ def evaluate(mission, route=None, *, current=None, straight: bool = False, profi
                                     "" if at is None else _time_text(at), "" if guidance is None else str(guidance)))
 
 
+def read_result(path: str | os.PathLike) -> Result:
+    """Reads a result XML written by `auvplan plan -o` (or `auvplan evaluate -o`) back
+    as a Result: its to_dict() is the JSON document of that route (the plan's timings,
+    departure sweep and guidance are not in the file). Raises InputError naming the file."""
+    return Result(_auvplan.read_result(os.fspath(path)))
+
+
 def profiles(mission) -> list:
     """The mission's dive-profile table: [{"index", "climb_to", "dive_to"} (m)], as `auvplan profiles --json`."""
     return json.loads(_auvplan.profiles_json(_mission(mission)._native))
@@ -225,7 +237,8 @@ def sample(mission, times=None, *, current=None, nx: int = 60, ny: int = 40, ban
     NaN on land) of dims (time, y, x), coordinates x, y (frame units) and, for
     geodetic missions, lon, lat (degrees). `times`: mission times (numbers,
     durations, ISO texts, datetimes; default the start time); `band`: the
-    depth band (top, bottom) in m averaged over."""
+    depth band (top, bottom) in m averaged over. Forecast missions add `land`
+    (y, x): where the planner sees land (masked, or without data)."""
     import numpy as np
     import xarray as xr
 
@@ -248,7 +261,10 @@ def sample(mission, times=None, *, current=None, nx: int = 60, ny: int = 40, ban
     if "lon" in doc:
         coords["lon"] = (("y", "x"), np.asarray(doc["lon"], dtype=float).reshape(len(doc["y"]), len(doc["x"])))
         coords["lat"] = (("y", "x"), np.asarray(doc["lat"], dtype=float).reshape(len(doc["y"]), len(doc["x"])))
-    ds = xr.Dataset({"u": (("time", "y", "x"), grid("u")), "v": (("time", "y", "x"), grid("v"))}, coords=coords)
+    data = {"u": (("time", "y", "x"), grid("u")), "v": (("time", "y", "x"), grid("v"))}
+    if "land" in doc:  # where the planner sees land (masked or without data)
+        data["land"] = (("y", "x"), np.asarray(doc["land"], dtype=bool).reshape(len(doc["y"]), len(doc["x"])))
+    ds = xr.Dataset(data, coords=coords)
     ds.attrs["band"] = list(doc["band"])
     if m.start_epoch is not None:
         ds.attrs["start_epoch"] = m.start_epoch

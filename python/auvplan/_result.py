@@ -56,6 +56,17 @@ class Result:
         """Why there is no route (a code such as "forecast_ends"); "" with a route."""
         return self._doc.get("reason", "")
 
+    @property
+    def profiles(self) -> list:
+        """The mission's dive-profile table as (climb_to, dive_to) pairs in m: a leg's
+        "profile" indexes it (its own climb_to/dive_to may be clipped by the bottom)."""
+        return [tuple(p) for p in self._native.profiles]
+
+    @property
+    def start_epoch(self) -> float | None:
+        """UTC of the mission's time 0 (s since 1970-01-01), None for analytic missions."""
+        return self._native.start_epoch
+
     def to_dict(self) -> dict:
         """Exactly the document `auvplan plan --json` prints (timings are this run's)."""
         return json.loads(self._native.json())

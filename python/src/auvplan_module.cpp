@@ -137,7 +137,12 @@ struct PyResult {
   std::uint64_t started_ns = 0;
   std::uint64_t finished_ns = 0;
   std::string document;  // evaluate with guidance: its own JSON document (else result_json's)
+  std::optional<GuidedPlan> guided;  // plan of a mission with <guidance>: the exported list (run.hpp)
 };
+
+// What the exports write: the guided plan's chosen list, else the route.
+const PlanResult& exported(const PyResult& r) { return r.guided ? r.guided->exported : r.result; }
+ExportOptions export_options(const PyResult& r) { return r.guided ? r.guided->export_options : ExportOptions{}; }
 
 Mission mission_with_current(const Mission& given, const std::vector<std::string>& current) {
   Mission mission = given;
@@ -173,7 +178,7 @@ PyResult plan(const Mission& given, const std::vector<std::string>& current, con
       if (o.refine) m.search.refine = *o.refine;
       const ScenarioPlanner planner(std::move(m));
       PlanRun run = run_plan_scenarios(planner, config, replanning_request(planner.scenario(0), "", o.at).depart_time,
-                                       o.depart_window, static_cast<std::size_t>(o.max_labels));
+                                       o.depart_window, static_cast<std::size_t>(o.max_labels), &progress);
       finish_plan_result(planner.scenario(0), run.result, std::nullopt, config,
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       out.result = std::move(run.result);
@@ -187,10 +192,12 @@ PyResult plan(const Mission& given, const std::vector<std::string>& current, con
       PlanRun run = run_plan_local(planner, base, config, o.depart_window, &progress);
       finish_plan_result(planner, run.result, base.start, config,
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      out.cpu_seconds = process_cpu_seconds() - cpu_start;
+      out.guided = plan_guidance(planner, run.result);  // after the timings, as the CLI
       out.result = std::move(run.result);
       out.candidates = std::move(run.candidates);
     }
-    out.cpu_seconds = process_cpu_seconds() - cpu_start;
+    if (out.cpu_seconds < 0.0) out.cpu_seconds = process_cpu_seconds() - cpu_start;
     out.finished_ns = monotonic_ns();
   } catch (const Cancelled&) {
     progress.rethrow_pending();
@@ -342,9 +349,21 @@ PYBIND11_MODULE(_auvplan, m) {
 
   py::class_<PyResult>(m, "Result")
       .def_property_readonly("status", [](const PyResult& r) { return std::string(to_string(r.result.status)); })
+      .def_property_readonly("guided", [](const PyResult& r) { return r.guided.has_value(); })
+      .def_property_readonly("profiles", [](const PyResult& r) {
+        std::vector<std::pair<double, double>> out;
+        for (const DiveProfile& p : r.result.profiles) out.emplace_back(p.climb_to, p.dive_to);
+        return out;
+      })
+      .def_property_readonly("start_epoch", [](const PyResult& r) -> std::optional<double> {
+        if (!r.result.geo) return std::nullopt;
+        return r.result.geo->start_epoch;
+      })
       .def_property_readonly("interval_ns", [](const PyResult& r) { return std::make_pair(r.started_ns, r.finished_ns); })
       .def("json", [](const PyResult& r, int indent) {
-             return r.document.empty() ? result_json(r.result, r.candidates, r.cpu_seconds, indent) : r.document;
+             if (!r.document.empty()) return r.document;
+             if (r.guided) return guided_plan_json(r.result, *r.guided, r.candidates, r.cpu_seconds, indent);
+             return result_json(r.result, r.candidates, r.cpu_seconds, indent);
            },
            py::arg("indent") = 2)
       .def("xml", [](const PyResult& r) { return result_xml(r.result); })
@@ -353,11 +372,11 @@ PYBIND11_MODULE(_auvplan, m) {
              if (r.result.status != SearchStatus::ok) throw InputError("export: the result has no route to export");
              check_exports(r.result.geo.has_value(), specs);
              check_outputs(output, specs);
-             return write_outputs(output, output.empty() ? std::string() : result_xml(r.result), r.result, specs,
-                                  max_waypoints);
+             return write_outputs(output, output.empty() ? std::string() : result_xml(r.result), exported(r), specs,
+                                  max_waypoints, export_options(r));
            }, py::arg("specs"), py::arg("output") = "", py::arg("max_waypoints") = 8)
       .def("render", [](const PyResult& r, const std::string& format) {
-        return render_export(r.result, parse_export_spec(format + ":-").format);
+        return render_export(exported(r), parse_export_spec(format + ":-").format, export_options(r));
       });
 
   py::class_<NetcdfMemoryImage, std::shared_ptr<NetcdfMemoryImage>>(m, "MemoryImage")
@@ -368,6 +387,12 @@ PYBIND11_MODULE(_auvplan, m) {
   m.def("plan", &plan, py::arg("mission"), py::arg("current"), py::arg("options"), py::arg("progress"));
   m.def("evaluate", &evaluate, py::arg("mission"), py::arg("current"), py::arg("route"), py::arg("waypoints"),
         py::arg("straight"), py::arg("profile"), py::arg("at"), py::arg("guidance"));
+  m.def("read_result", [](const std::string& path) {
+    PyResult out;
+    py::gil_scoped_release release;
+    out.result = read_result_xml(path);
+    return out;
+  }, py::arg("path"));
   m.def("profiles_json", [](const Mission& mission) {
     py::gil_scoped_release release;
     const Planner planner(mission);
