@@ -19,8 +19,9 @@
 #
 # plans the route (auvplan plan), flies the straight line start-goal under the
 # same current for comparison (auvplan evaluate --straight; it may be
-# infeasible), samples the current at the times the plots need (auvplan sample)
-# and plots with tools/plot_mission.py. Writes, for each NAME:
+# infeasible) and plots with tools/plot_mission.py (the auvplan_plots package
+# over the auvplan Python module, which reads the results and samples the
+# current the plots need). Writes, for each NAME:
 #
 #   out/NAME/result.xml      the route (auvplan plan -o)
 #   out/NAME/summary.json    its JSON summary (auvplan plan --json)
@@ -30,7 +31,7 @@
 #                            model (auvplan evaluate --guidance slocum --json; docs/guidance.md)
 #   out/NAME/exports/        lon/lat missions: route.kml, route.geojson, route.gpx,
 #                            Slocum goto_lNN.ma and yoNN.ma files, dive_plan.txt/.csv
-#   out/NAME/fields/         field samples (auvplan sample) and the lists used
+#   out/NAME/figures.txt     the figures written, one path a line
 #   out/NAME/*.png           the figures (README.md lists them)
 #
 # Safe to run again, from any folder; each run replaces these files. Exits 0
@@ -58,8 +59,8 @@ python=/usr/bin/python3   # Debian's, which has matplotlib (python3-matplotlib)
 if [ "${AUVPLAN_SKIP_SETUP:-0}" != "1" ]; then
   bash scripts/setup.sh
 fi
-if ! "$python" -c "import matplotlib, numpy" 2>/dev/null; then
-  echo "run-examples: $python lacks matplotlib or numpy; run: bash scripts/setup.sh" >&2
+if ! "$python" -c "import matplotlib, numpy, xarray" 2>/dev/null; then
+  echo "run-examples: $python lacks matplotlib, numpy or xarray; run: bash scripts/setup.sh" >&2
   exit 1
 fi
 for name in "${examples[@]}"; do
@@ -69,16 +70,18 @@ for name in "${examples[@]}"; do
   fi
 done
 
-echo "== building auvplan ($build_dir)"
+echo "== building auvplan and its Python module ($build_dir)"
 if [ "$build_dir" = "build/release" ]; then
   cmake --preset release
-  cmake --build --preset release --target auvplan
+  cmake --build --preset release --target auvplan auvplan_python
 else
   cmake --preset release -B "$build_dir"
-  cmake --build "$build_dir" --target auvplan
+  cmake --build "$build_dir" --target auvplan auvplan_python
 fi
 auvplan="$root/$build_dir/bin/auvplan"
 case "$build_dir" in /*) auvplan="$build_dir/bin/auvplan" ;; esac
+# The plots read results and sample the current through the module (docs/python.md).
+export PYTHONPATH="$(dirname "$auvplan")/../python${PYTHONPATH:+:$PYTHONPATH}"
 
 # A one-line description of a summary JSON's travel time: hours for lon/lat
 # missions (they have start_utc), mission units otherwise.
@@ -107,7 +110,6 @@ run_example() {  # NAME
   local name="$1"
   local mission="examples/$name.xml"
   local out_dir="$out_root/$name"
-  local fields_dir="$out_dir/fields"
   local t0=$SECONDS
   echo
   echo "== $name: planning $mission"
@@ -118,8 +120,9 @@ run_example() {  # NAME
     summary+=("  $(absolute "$out_dir/robust_routes.png")")
     return 0
   fi
-  mkdir -p "$out_dir" "$fields_dir" || return 1
-  rm -f "$out_dir"/*.png "$out_dir"/summary.json "$out_dir"/straight.json "$fields_dir"/*.json "$fields_dir"/*.txt
+  mkdir -p "$out_dir" || return 1
+  rm -f "$out_dir"/*.png "$out_dir"/summary.json "$out_dir"/straight.json "$out_dir"/figures.txt
+  rm -rf "$out_dir/fields"  # the samples of earlier versions, which sampled with the CLI
   rm -rf "$out_dir/exports"
   local geodetic=0
   if grep -q 'lon_min=' "$mission"; then geodetic=1; fi
@@ -171,19 +174,10 @@ run_example() {  # NAME
   rm -f "$out_dir/straight.err"
   echo "   straight line: $straight_text"
 
-  echo "== $name: sampling the current field"
-  "$python" "${plot[@]}" --list-samples > "$fields_dir/samples.txt" || return 1
-  local file times band nx ny
-  while read -r file times band nx ny; do
-    "$auvplan" sample "$mission" --times "$times" --band "$band" --nx "${nx:-121}" --ny "${ny:-97}" \
-        -o "$fields_dir/$file" || return 1
-  done < "$fields_dir/samples.txt"
-
-  echo "== $name: plotting"
-  MPLBACKEND=Agg "$python" "${plot[@]}" --fields-dir "$fields_dir" --out-dir "$out_dir" \
-      > "$fields_dir/figures.txt" || return 1
+  echo "== $name: sampling the current field and plotting"
+  MPLBACKEND=Agg "$python" "${plot[@]}" --out-dir "$out_dir" > "$out_dir/figures.txt" || return 1
   local pngs
-  mapfile -t pngs < "$fields_dir/figures.txt"
+  mapfile -t pngs < "$out_dir/figures.txt"
   if [ "$geodetic" = 1 ]; then
     # The route as a Slocum flies it (docs/guidance.md); exit 3: the goal not reached, still drawn.
     echo "== $name: the route flown by the Slocum guidance model"

@@ -4,71 +4,23 @@
   tools/plot_guided.py GUIDED.json OUT.png [--sample FIELD.json] [--title TEXT]
 
 GUIDED.json is the JSON of `auvplan evaluate ... --guidance slocum --json` or
-of `auvplan plan --json` with a <guidance> element (docs/guidance.md): its
-"legs" are drawn as the planned path, "guidance.waypoints" as the list the
-glider is given, "track" as where it really goes (positions at each surfacing
-and dive, joined by straight lines: between them it is underwater), each
-surfacing's dead-reckoned position joined to its fix. FIELD.json (`auvplan
-sample`) adds the current as arrows (its first time).
+of `auvplan plan --json` with a <guidance> element (docs/guidance.md), the
+to_dict() of auvplan.evaluate(..., guidance="slocum"); the figure is
+auvplan_plots.guided.guided_track (tools/auvplan_plots/guided.py). FIELD.json
+(`auvplan sample`) adds the current as arrows (its first time).
 """
 import argparse
 import json
-import math
+import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-def draw(guided: dict, out: str, sample: dict | None = None, title: str | None = None) -> None:
-    g = guided.get("guidance")
-    if g is None:
-        sys.exit("plot_guided: %s has no 'guidance' (run evaluate with --guidance slocum --json)" % out)
-    geodetic = "frame_origin" in guided
-    fig, ax = plt.subplots(figsize=(8, 6.5))
-    if sample is not None:
-        xs = np.array(sample["lon"] if geodetic and "lon" in sample else sample["x"], dtype=float)
-        ys = np.array(sample["lat"] if geodetic and "lat" in sample else sample["y"], dtype=float)
-        u = np.array([np.nan if a is None else a for a in sample["u"][0]], dtype=float)
-        v = np.array([np.nan if a is None else a for a in sample["v"][0]], dtype=float)
-        if xs.size != u.size:  # 1-D axes
-            xs, ys = np.meshgrid(xs, ys)
-        step = max(1, int(math.sqrt(u.size / 600)))
-        ax.quiver(xs.ravel()[::step], ys.ravel()[::step], u[::step], v[::step], color="0.6", width=0.002,
-                  label="current")
-    path = [guided["legs"][0]["from"]] + [leg["to"] for leg in guided["legs"]]
-    px, py = zip(*path)
-    ax.plot(px, py, "-", color="tab:blue", lw=1.5, label="planned path (ideal %.2f h)" % (guided["travel_time"] / 3600))
-    wx, wy = zip(*[w["position"] for w in g["waypoints"]])
-    ax.plot(wx, wy, "s", ms=5, mfc="none", color="k", label="waypoints given (%d)" % (len(wx) - 1))
-    tx, ty = zip(*guided["track"])
-    label = "guided track (%s %.2f h)" % (g["model"], g["travel_time"] / 3600) if g["reached"] else \
-        "guided track (%s: not reached, %s)" % (g["model"], g.get("reason", ""))
-    ax.plot(tx, ty, "-", color="tab:orange", lw=1.2, label=label)
-    for s in guided["surfacings"]:
-        (fx, fy), (dx, dy) = s["position"], s["dead_reckoned"]
-        ax.plot([dx, fx], [dy, fy], ":", color="tab:red", lw=0.8)
-        ax.plot(dx, dy, "x", color="tab:red", ms=4)
-    sx, sy = zip(*[s["position"] for s in guided["surfacings"]])
-    ax.plot(sx, sy, "^", color="tab:orange", ms=6, label="surfacings (%d, %.1f h at the surface)" %
-            (len(sx), g["time_at_surface"] / 3600))
-    ax.plot([], [], "x:", color="tab:red", label="dead reckoning at surfacing")
-    if geodetic:
-        ax.set_aspect(1.0 / math.cos(math.radians(float(np.mean(py)))))
-        ax.set_xlabel("longitude (°E)")
-        ax.set_ylabel("latitude (°N)")
-    else:
-        ax.set_aspect("equal")
-        ax.set_xlabel("x")
-        ax.set_ylabel("y")
-    ax.set_title(title or "%s: planned path and guided flight" % guided.get("mission", ""))
-    ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
+from auvplan_plots.guided import guided_track  # noqa: E402
 
 
 def main() -> None:
@@ -84,7 +36,7 @@ def main() -> None:
     if a.sample:
         with open(a.sample) as f:
             sample = json.load(f)
-    draw(guided, a.out, sample, a.title)
+    guided_track(guided, a.out, sample, a.title)
     print(a.out)
 
 

@@ -26,11 +26,9 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import math
 import os
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 
 
 def run(cmd: list[str], ok=(0,)) -> tuple[int, str]:
@@ -39,19 +37,6 @@ def run(cmd: list[str], ok=(0,)) -> tuple[int, str]:
         sys.stderr.write(p.stderr)
         raise SystemExit(f"robust_regret: {' '.join(cmd)} exited {p.returncode}")
     return p.returncode, p.stdout
-
-
-def route_points(result_xml: str) -> list[tuple[float, float]]:
-    """Positions of a result XML's route: lon/lat when geodetic, else x/y."""
-    root = ET.parse(result_xml).getroot()
-    legs = root.find("route").findall("leg")
-    if not legs:
-        return []
-    geo = root.find("geo") is not None
-    fx, fy, tx, ty = ("from_lon", "from_lat", "to_lon", "to_lat") if geo else ("from_x", "from_y", "to_x", "to_y")
-    pts = [(float(legs[0].get(fx)), float(legs[0].get(fy)))]
-    pts += [(float(leg.get(tx)), float(leg.get(ty))) for leg in legs]
-    return pts
 
 
 def main() -> int:
@@ -93,7 +78,7 @@ def main() -> int:
         j = json.loads(t)
         open(out(f"flown-{len(rows)}.json"), "w").write(t)
         times = [s["travel_time"] for s in j["scenarios"]]
-        rows.append((label, path, times))
+        rows.append((label, j, times))
 
     scale, unit = (3600.0, "h") if geo else (1.0, "")
     fmt = lambda v: "cannot be flown" if v is None else f"{v / scale:.4f}"  # noqa: E731
@@ -123,50 +108,10 @@ def main() -> int:
         return 0
     import matplotlib
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from auvplan_plots.robust import robust_routes  # the figure (tools/auvplan_plots/robust.py)
 
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5), gridspec_kw={"width_ratios": [3, 2]})
-    colours = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
-               "#bcbd22", "#17becf"]
-    for i, (label, path, _) in enumerate(rows):
-        pts = route_points(path)
-        xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-        if i == 0:
-            left.plot(xs, ys, "-", color="black", lw=3, label=label, zorder=3)
-        else:
-            left.plot(xs, ys, "--", color=colours[(i - 1) % len(colours)], lw=1.6, label=label, zorder=2)
-    if rows:
-        pts = route_points(rows[0][1])
-        left.plot(*pts[0], "o", color="green", ms=8)
-        left.plot(*pts[-1], "*", color="red", ms=12)
-    left.set_xlabel("longitude (deg)" if geo else "x")
-    left.set_ylabel("latitude (deg)" if geo else "y")
-    left.set_title(f"robust route ({robust['objective']['kind']}) and each scenario's own optimum")
-    left.legend(fontsize=8)
-    if geo:
-        lats = [p[1] for p in route_points(rows[0][1])]
-        left.set_aspect(1.0 / max(0.1, math.cos(math.radians(sum(lats) / len(lats)))), adjustable="datalim")
-    else:
-        left.set_aspect("equal", adjustable="datalim")
-    width = 0.8 / len(rows)
-    for i, (label, _, times) in enumerate(rows):
-        xs = [k + (i - (len(rows) - 1) / 2) * width for k in range(len(scenarios))]
-        vals = [0 if t is None else t / scale for t in times]
-        bars = right.bar(xs, vals, width, label=label, color="black" if i == 0 else colours[(i - 1) % len(colours)])
-        for b, t in zip(bars, times):
-            if t is None:  # at the foot of the axis, whatever its limits
-                right.text(b.get_x() + b.get_width() / 2, 0.01, "x", ha="center", va="bottom", color="red",
-                           transform=right.get_xaxis_transform())
-    right.set_xticks(range(len(scenarios)))
-    right.set_xticklabels(scenarios, rotation=20)
-    right.set_ylabel(f"travel time ({unit or 'time units'})")
-    right.set_title("each route flown in every scenario (x: cannot be flown)")
-    finite = [t / scale for _, _, ts in rows for t in ts if t is not None]
-    if finite:
-        right.set_ylim(0.9 * min(finite), 1.05 * max(finite))
-    right.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out("robust_routes.png"), dpi=120)
+    robust_routes(robust, rows, out("robust_routes.png"))
     print(out("robust_routes.png"))
     return 0
 
