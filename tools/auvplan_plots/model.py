@@ -131,10 +131,20 @@ def from_auvplan(result, allow_infeasible: bool = False) -> Result:
     return result_from_dict(result.to_dict(), result.profiles, result.start_epoch, allow_infeasible, repr(result))
 
 
+def auvplan_module():
+    """The auvplan Python module, or exit with how to make it importable."""
+    try:
+        import auvplan
+    except ImportError as e:
+        sys.exit(f"plot_mission: the auvplan Python module cannot be imported ({e}): build it (cmake --build "
+                 f"--preset release) and set PYTHONPATH=build/release/python (docs/python.md)")
+    return auvplan
+
+
 def read_result(path: str, allow_infeasible: bool = False) -> Result:
     """Reads a result XML (`auvplan plan -o`, `auvplan evaluate -o`) through the auvplan
     module's reader (auvplan.read_result)."""
-    import auvplan
+    auvplan = auvplan_module()
 
     try:
         native = auvplan.read_result(path)

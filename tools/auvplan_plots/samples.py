@@ -96,9 +96,9 @@ def sample_through_module(mission, wanted) -> dict:
     "TOP:BOTTOM"[, NX, NY]) drawn with auvplan.sample on the mission (a path or an
     auvplan.Mission), as `auvplan sample` would write them; keyed by FILE. Cartesian
     missions get a 121 x 97 lattice (scripts/run-examples.sh's)."""
-    import auvplan
+    from .model import auvplan_module, sample_from_dataset
 
-    from .model import sample_from_dataset
+    auvplan = auvplan_module()
 
     out = {}
     for name, times, band, *lattice in wanted:
