@@ -160,12 +160,15 @@ void print_previous_route(const Mission& mission, const PlanResult& result) {
     std::cout << "previous route: cannot be flown on (" << rest.reason << "): " << rest.reason_message << "\n";
     return;
   }
+  // Over <scenarios> both are the objective's travel time (worst or expected).
+  const double now = result.scenarios ? result.scenarios->value - result.depart_time : result.travel_time;
   std::cout << "previous route: flying on takes " << duration_text(mission, rest.travel_time);
+  if (result.scenarios) std::cout << " (" << result.scenarios->objective << ")";
   if (result.status == SearchStatus::ok) {
-    if (rest.travel_time < result.travel_time) {
-      std::cout << ", faster than the new route by " << duration_text(mission, result.travel_time - rest.travel_time);
+    if (rest.travel_time < now) {
+      std::cout << ", faster than the new route by " << duration_text(mission, now - rest.travel_time);
     } else {
-      std::cout << ", the new route saves " << duration_text(mission, rest.travel_time - result.travel_time);
+      std::cout << ", the new route saves " << duration_text(mission, rest.travel_time - now);
     }
   }
   std::cout << "\n";
@@ -206,7 +209,7 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
   finish_plan_result(planner, result, base_request(planner, o).start, config,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count());
-  if (!o.previous.empty()) {
+  if (!o.previous.empty() && !result.scenarios) {
     const PlanRequest base = base_request(planner, o);
     result.previous = fly_comparison_route(planner, base.routes.back(), result.depart_time,
                                            "--previous " + o.previous + " (its rest from the start)");
@@ -329,15 +332,45 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
 #endif
 
 // A mission with <scenarios>: the robust route, or the best of a departure window.
-int run_plan_scenarios(Mission mission, const PlanOptions& o, const ExecutorConfig& config) {
-  if (!o.from.empty()) throw InputError("--from: replanning is not available for missions with <scenarios>");
+int run_plan_scenarios(Mission mission, const PlanOptions& options, const ExecutorConfig& config) {
   if (config.level != ParallelLevel::expansion) {
     throw InputError(std::string("--level ") + to_string(config.level) +
                      ": missions with <scenarios> run at the expansion level");
   }
+  PlanOptions o = options;
+  if (!o.previous.empty()) o.previous_points = read_route_file(scenario_mission(mission, 0), o.previous).waypoints;
   const ScenarioPlanner planner(std::move(mission));
-  PlanRun run = auvplan::run_plan_scenarios(planner, config, base_request(planner.scenario(0), o).depart_time,
-                                            o.depart_window, static_cast<std::size_t>(o.max_labels));
+  // --from, --at and --previous as for one scenario (the first one's clock and frame).
+  const PlanRequest single = base_request(planner.scenario(0), o);
+  ScenarioRequest request;
+  request.depart_time = single.depart_time;
+  request.start = single.start;
+  request.routes = single.routes;
+  request.max_labels_per_node = static_cast<std::size_t>(o.max_labels);
+  PlanRun run = auvplan::run_plan_scenarios(planner, config, request, o.depart_window);
+  if (!o.previous.empty()) {
+    // Flying on along the rest, its profiles chosen for the objective: the
+    // objective's travel time (evaluate over the scenarios).
+    StraightLineTime rest;
+    const double depart = run.result.depart_time;
+    try {
+      EvaluateOptions eo;
+      eo.depart_time = depart;
+      eo.source = "--previous " + o.previous + " (its rest from the start)";
+      const PlanResult flown = planner.evaluate(request.routes.back(), {}, eo);
+      rest.travel_time = flown.status == SearchStatus::ok ? flown.scenarios->value - depart : infeasible_time;
+      rest.reason = flown.status == SearchStatus::ok ? "" : "no_route";
+      rest.reason_message = flown.status == SearchStatus::ok
+                                ? ""
+                                : "no one profile per leg serves every scenario (scenario '" +
+                                      flown.scenarios->legs_scenario + "')";
+    } catch (const InputError& e) {
+      rest.travel_time = infeasible_time;
+      rest.reason = "land";
+      rest.reason_message = e.what();
+    }
+    run.result.previous = rest;
+  }
   return report_plan(planner.scenario(0), o, run.result, config, run.candidates, process_cpu_seconds());
 }
 

@@ -655,7 +655,98 @@ TEST(ScenarioCli, DepartureWindowAndNoRouteAndRefusals) {
   EXPECT_TRUE(contains(text.out, "no route found in scenario 'westward-gale'")) << text.out;
 
   EXPECT_EQ(run_cli({"plan", mission, "--scenario", "nope"}).code, 2);
-  EXPECT_EQ(run_cli({"plan", mission, "--from", "1,0"}).code, 2);
+}
+
+// ---------------------------------------------------------------------------
+// Replanning (--from, --at, --previous) over scenarios.
+// ---------------------------------------------------------------------------
+
+// From another start and time, one scenario replans as the plain planner does,
+// and K scenarios as the mission that starts there.
+TEST(ScenarioReplan, FromAPointAtATimeIsTheMissionStartingThere) {
+  const Mission mission = without_refinement(read_mission(source_path("tests/data/paper-coarse.xml")));
+  PlanRequest plain_request;
+  plain_request.start = Vec2{2.0, 0.4};
+  plain_request.depart_time = 1.25;
+  ScenarioRequest request;
+  request.start = plain_request.start;
+  request.depart_time = plain_request.depart_time;
+  const PlanResult plain = Planner(mission).plan(plain_request);
+  ASSERT_EQ(plain.status, SearchStatus::ok);
+  EXPECT_EQ(plain.legs.front().from, *request.start);
+  expect_same_route(plain, ScenarioPlanner(with_scenarios(mission, {mission.current}, ScenarioObjective::worst))
+                               .plan(request));
+
+  Mission three = without_refinement(read_mission(source_path("tests/data/scenarios/small-k3.xml")));
+  request.start = Vec2{3.0, 1.0};
+  const PlanResult replanned = ScenarioPlanner(three).plan(request);
+  three.start = *request.start;
+  three.start_time = *request.depart_time;
+  const PlanResult moved = ScenarioPlanner(three).plan();
+  expect_same_route(moved, replanned, false);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(replanned.scenarios->scenarios[k].arrival_time, moved.scenarios->scenarios[k].arrival_time);
+  }
+  EXPECT_EQ(replanned.legs.front().from, *request.start);
+  EXPECT_EQ(replanned.depart_time, 1.25);
+}
+
+// The rest of the route being flown is a starting route of the refinement:
+// the new route's objective is no worse than flying on along it.
+TEST(ScenarioReplan, NeverWorseThanFlyingOnAlongThePreviousRoute) {
+  const ScenarioPlanner planner(read_mission(source_path("tests/data/scenarios/small-k3.xml")));
+  const PlanResult first = planner.plan();
+  ASSERT_EQ(first.status, SearchStatus::ok);
+  const std::vector<Vec2> route = route_positions(first);
+  ASSERT_GT(route.size(), 3u);
+  // Replan at the second waypoint, when the latest scenario reaches it.
+  ScenarioRequest request;
+  request.start = route[1];
+  request.depart_time = first.legs[0].arrive;
+  const std::vector<Vec2> rest(route.begin() + 1, route.end());
+  request.routes.push_back(rest);
+  const PlanResult replanned = planner.plan(request);
+  ASSERT_EQ(replanned.status, SearchStatus::ok);
+  EvaluateOptions eo;
+  eo.depart_time = request.depart_time;
+  const PlanResult flown_on = planner.evaluate(rest, {}, eo);
+  ASSERT_EQ(flown_on.status, SearchStatus::ok);
+  EXPECT_LE(replanned.scenarios->value, flown_on.scenarios->value);
+  EXPECT_EQ(route_positions(replanned).front(), route[1]);
+  // Every scenario's time is the new route re-flown there.
+  std::vector<int> profiles;
+  for (const Leg& leg : replanned.legs) profiles.push_back(leg.profile);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::vector<double> t =
+        simulate_route(planner.traverser(k), route_positions(replanned), profiles, *request.depart_time);
+    EXPECT_EQ(t.back(), replanned.scenarios->scenarios[k].arrival_time);
+  }
+  // A start on land in one scenario (here: outside every field's data) is bad input.
+  ScenarioRequest outside;
+  outside.start = Vec2{30.0, 0.0};
+  EXPECT_THROW((void)planner.plan(outside), InputError);
+}
+
+TEST(ScenarioCli, ReplansFromAPointWithThePreviousRoute) {
+  const TempDir dir;
+  const std::string mission = source_path("tests/data/scenarios/small-k3.xml");
+  const CliRun first = run_cli({"plan", mission, "-q", "-o", dir.file("robust.xml")});
+  ASSERT_EQ(first.code, 0) << describe(first);
+  const CliRun r = run_cli({"plan", mission, "--json", "--from", "3,1", "--at", "1.5", "--previous",
+                            dir.file("robust.xml")});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["depart_time"].get<double>(), 1.5);
+  EXPECT_EQ(j["legs"][0]["from"][0].get<double>(), 3.0);
+  EXPECT_EQ(j["legs"][0]["from"][1].get<double>(), 1.0);
+  ASSERT_TRUE(j.contains("previous_travel_time")) << r.out;
+  if (!j["previous_travel_time"].is_null()) {
+    EXPECT_LE(j["objective"]["value"].get<double>() - 1.5, j["previous_travel_time"].get<double>());
+  }
+  const CliRun text = run_cli({"plan", mission, "--from", "3,1", "--at", "1.5", "--previous", dir.file("robust.xml")});
+  ASSERT_EQ(text.code, 0) << describe(text);
+  EXPECT_TRUE(contains(text.out, "previous route:")) << text.out;
+  EXPECT_EQ(run_cli({"plan", mission, "--from", "30,0"}).code, 2);
 }
 
 // ---------------------------------------------------------------------------

@@ -66,6 +66,10 @@ struct PlanRun {
 [[nodiscard]] PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
                                          std::optional<double> depart_time, const std::string& depart_window,
                                          std::size_t max_labels_per_node);
+/// The same from a request (its start, departure, label cap and extra
+/// refinement routes: replanning); its executor is made from `config`.
+[[nodiscard]] PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
+                                         const ScenarioRequest& base, const std::string& depart_window);
 
 /// Completes a result as `auvplan plan` reports it: the straight line from
 /// `start` (the mission's when empty; not for results over scenarios), the

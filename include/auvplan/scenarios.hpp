@@ -125,6 +125,12 @@ class ScenarioExecutor : public ScenarioCostBatch {
 
 struct ScenarioRequest {
   std::optional<double> depart_time;       // overrides the mission's start time (time units)
+  std::optional<Vec2> start;               // overrides the mission's start position (length units): replanning
+  /// More starting routes for the refinement (frame coordinates, from the
+  /// plan's start to the goal; others are ignored), their profiles chosen by
+  /// the robust search on the route: e.g. the rest of the route being flown,
+  /// so that the new route's objective is no worse than flying on along it.
+  std::vector<std::vector<Vec2>> routes;
   ScenarioExecutor* executor = nullptr;    // null: a serial executor of the planner's own
   /// Start from the first scenario's own optimum flown in every scenario as
   /// the incumbent (prunes earlier; the route does not change).
@@ -174,6 +180,9 @@ class ScenarioPlanner {
  private:
   [[nodiscard]] PlanResult finish(const std::vector<Vec2>& positions, const std::vector<int>& profiles,
                                   const std::vector<double>& times, double depart) const;
+  /// The first scenario's grid from another start; null for the mission's own.
+  /// Throws InputError when the start is not in the water in every scenario.
+  [[nodiscard]] std::shared_ptr<const Grid> grid_from(Vec2 start) const;
   /// The robust graph route refined (scenarios/robust_refiner.hpp).
   [[nodiscard]] RobustRoute refine(const RobustRoute& graph, double depart, PlanStats& stats) const;
   /// The profiles that minimise the objective on a route: the robust search on

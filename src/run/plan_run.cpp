@@ -122,15 +122,21 @@ PlanRun run_plan_local(const Planner& planner, const PlanRequest& base, const Ex
 PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
                            std::optional<double> depart_time, const std::string& depart_window,
                            std::size_t max_labels_per_node) {
+  ScenarioRequest request;
+  request.max_labels_per_node = max_labels_per_node;
+  request.depart_time = depart_time;
+  return run_plan_scenarios(planner, config, request, depart_window);
+}
+
+PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config, const ScenarioRequest& base,
+                           const std::string& depart_window) {
   if (config.level != ParallelLevel::expansion) {
     throw InputError(std::string("--level ") + to_string(config.level) +
                      ": missions with <scenarios> run at the expansion level");
   }
   const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(planner.traversers(), config);
-  ScenarioRequest request;
+  ScenarioRequest request = base;
   request.executor = executor.get();
-  request.max_labels_per_node = max_labels_per_node;
-  request.depart_time = depart_time;
   PlanRun run;
   if (depart_window.empty()) {
     run.result = planner.plan(request);

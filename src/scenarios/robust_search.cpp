@@ -92,15 +92,16 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     return key;
   };
   // The latest arrival in scenario k at v that can still beat `best`, the
-  // others taken as `a` where known (j < known) and as `low` otherwise. For
-  // one scenario it is best - h(v), the single-scenario search's cut-off.
-  const auto limit = [&](double best, const double* a, std::size_t known, const double* low, NodeId v, NodeId u,
+  // others taken as `a` where known (known[j]; null: all) and as `low`
+  // otherwise. For one scenario it is best - h(v), the single-scenario
+  // search's cut-off.
+  const auto limit = [&](double best, const double* a, const char* known, const double* low, NodeId v, NodeId u,
                          std::size_t k) {
     if (worst) return best - h(v, k);
     double rest = 0.0;
     for (std::size_t j = 0; j < K; ++j) {
       if (j == k) continue;
-      rest += j < known ? w[j] * (a[j] + h(v, j)) : w[j] * (low[j] + h(u, j));
+      rest += known == nullptr || known[j] ? w[j] * (a[j] + h(v, j)) : w[j] * (low[j] + h(u, j));
     }
     return (best - rest) / w[k] - h(v, k);
   };
@@ -162,6 +163,8 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
   std::vector<double> own;       // the expanded label's arrivals (labels may reallocate)
   std::vector<double> earliest;  // [head index * K + k]: lower bound on the arrival there
   std::vector<double> head_cutoff;  // per head: round 0's cut-off from the labels there
+  std::vector<std::size_t> order(K);  // the scenarios in the order they are flown
+  std::vector<char> flown(K);         // per scenario: flown in an earlier round
   std::uint32_t found = no_label;
 
   while (!heap.empty()) {
@@ -194,28 +197,42 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         earliest[i * K + k] = std::max(own[k], own[k] + drop - 1e-9 * (1.0 + std::abs(own[k]) + std::abs(drop)));
       }
     }
-    // Scenario by scenario: a pair that fails in one is not flown in the next.
-    for (std::size_t k = 0; k < K; ++k) {
+    // Scenario by scenario: a pair that fails in one is not flown in the
+    // next. For the worst case, the scenario whose bound on the objective is
+    // largest at u goes first (ties: the lower index): it is the one most
+    // likely to end a pair's hopes. Which pairs survive does not depend on
+    // the order (every cut-off only drops what the final tests would), so
+    // the order changes the work, never the labels.
+    for (std::size_t k = 0; k < K; ++k) order[k] = k;
+    if (worst) {
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t x, std::size_t y) { return own[x] + h(u, x) > own[y] + h(u, y); });
+    }
+    std::fill(flown.begin(), flown.end(), 0);
+    for (std::size_t round = 0; round < K; ++round) {
+      const std::size_t k = order[round];
       tasks.clear();
       task_candidate.clear();
       for (std::size_t c = 0; c < count; ++c) {
         if (!alive[c]) continue;
         const NodeId v = heads[c / P];
-        double cutoff = limit(best, &cand[c * K], k, own.data(), v, u, k);
+        double cutoff = limit(best, &cand[c * K], flown.data(), own.data(), v, u, k);
         // A label of v no later in every other scenario than this pair (known
         // arrivals for the scenarios flown, lower bounds for the rest)
         // dominates it if it arrives later than that label in this one.
         // Round 0 does not depend on the profile: once per head.
         const std::size_t head = c / P;
-        if (k > 0 || c % P == 0) {
+        if (round > 0 || c % P == 0) {
           double by_labels = infeasible_time;
           for (const std::uint32_t l : at_node[v]) {
             const double* b = &arrivals[static_cast<std::size_t>(l) * K];
-            bool below = no_later(b, &cand[c * K], k);
-            for (std::size_t j = k + 1; j < K && below; ++j) below = b[j] <= earliest[head * K + j];
+            bool below = true;
+            for (std::size_t j = 0; j < K && below; ++j) {
+              if (j != k) below = b[j] <= (flown[j] ? cand[c * K + j] : earliest[head * K + j]);
+            }
             if (below) by_labels = std::min(by_labels, b[k]);
           }
-          if (k == 0) head_cutoff[head] = by_labels;
+          if (round == 0) head_cutoff[head] = by_labels;
           cutoff = std::min(cutoff, by_labels);
         } else {
           cutoff = std::min(cutoff, head_cutoff[head]);
@@ -236,6 +253,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
           alive[c] = 0;
         }
       }
+      flown[k] = 1;
     }
     for (std::size_t c = 0; c < count; ++c) {
       if (!alive[c]) continue;
@@ -245,7 +263,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       // The bound test in the cut-offs' own form, so that a candidate kept by
       // a cut-off is not pruned here and one scenario behaves as the plain search.
       bool pruned = false;
-      for (std::size_t k = 0; k < (worst ? K : 1) && !pruned; ++k) pruned = a[k] > limit(best, a, K, a, v, u, k);
+      for (std::size_t k = 0; k < (worst ? K : 1) && !pruned; ++k) pruned = a[k] > limit(best, a, nullptr, a, v, u, k);
       if (pruned) {
         ++stats.pruned_by_bound;
         continue;

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <memory>
 
 #include "auvplan/bounds.hpp"
 #include "auvplan/error.hpp"
+#include "auvplan/geo.hpp"
 #include "auvplan/scenarios.hpp"
 #include "scenarios/robust_refiner.hpp"
 
@@ -119,7 +122,9 @@ PlanResult ScenarioPlanner::finish(const std::vector<Vec2>& positions, const std
 PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   const auto t_total = std::chrono::steady_clock::now();
   const std::size_t K = planners_.size();
-  const Grid& grid = planners_.front()->grid();
+  const std::shared_ptr<const Grid> own_grid = request.start ? grid_from(*request.start) : nullptr;
+  const Grid& grid = own_grid ? *own_grid : planners_.front()->grid();
+  const Vec2 start = grid.position(grid.start());
   const double depart = request.depart_time.value_or(mission_.start_time);
 
   RobustSearchOptions options;
@@ -155,6 +160,8 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     for (std::size_t j = 0; j < K && !(options.incumbent < infeasible_time); ++j) {
       PlanRequest single;
       single.depart_time = depart;
+      single.start = start;
+      single.explain = false;
       const PlanResult own = planners_[j]->plan(single);
       if (own.status != SearchStatus::ok) break;  // then no robust route exists either
       const std::vector<Vec2> route = route_positions(own);
@@ -171,19 +178,45 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   const RobustSearchOutcome found = robust_search(grid, grid.start(), grid.goal(), departs, *executor, options);
   const double search_seconds = seconds_since(t_search);
 
-  PlanResult result;
+  std::optional<RobustRoute> route;
   if (found.status == SearchStatus::ok) {
-    RobustRoute route{{}, std::vector<int>(found.profiles.begin() + 1, found.profiles.end()), found.times};
-    for (const NodeId v : found.nodes) route.points.push_back(grid.position(v));
-    PlanStats refine_stats;
-    if (request.refine.value_or(mission_.search.refine)) route = refine(route, depart, refine_stats);
-    result = finish(route.points, route.profiles, route.times, depart);
+    route = RobustRoute{{}, std::vector<int>(found.profiles.begin() + 1, found.profiles.end()), found.times};
+    for (const NodeId v : found.nodes) route->points.push_back(grid.position(v));
+  }
+  PlanStats refine_stats;
+  if (request.refine.value_or(mission_.search.refine)) {
+    // The extra starting routes (as Planner::refine takes them): the best of
+    // them and the graph route is refined, so the result is no worse than any.
+    const auto objective_of = [&](const RobustRoute& r) {
+      return objective_value(mission_.scenarios->objective, weights_,
+                             {r.times.data() + r.times.size() - K, K});
+    };
+    for (const std::vector<Vec2>& points : request.routes) {
+      if (points.size() < 2 || !(points.front() == start) || !(points.back() == mission_.goal)) continue;
+      const bool usable = std::all_of(points.begin(), points.end(), [this](Vec2 p) {
+        return std::all_of(planners_.begin(), planners_.end(), [p](const auto& pl) { return pl->admissible(p); });
+      });
+      if (!usable) continue;
+      RobustSearchOutcome chosen = route_profiles(points, depart, nullptr, evaluate_label_cap);
+      if (chosen.status != SearchStatus::ok) continue;
+      RobustRoute other{points, std::vector<int>(chosen.profiles.begin() + 1, chosen.profiles.end()),
+                        std::move(chosen.times)};
+      if (!route || objective_of(other) < objective_of(*route)) route = std::move(other);
+    }
+    if (route) route = refine(*route, depart, refine_stats);
+  }
+  PlanResult result;
+  if (route) {
+    result = finish(route->points, route->profiles, route->times, depart);
     result.stats.refine_seconds = refine_stats.refine_seconds;
     result.stats.refine_evaluations = refine_stats.refine_evaluations;
-    // The graph route's travel time, as finish() counts it: the latest scenario's.
-    double latest = -infeasible_time;
-    for (std::size_t k = 0; k < K; ++k) latest = std::max(latest, found.times[found.times.size() - K + k]);
-    result.graph_travel_time = latest - depart;
+    result.graph_travel_time = infeasible_time;
+    if (found.status == SearchStatus::ok) {
+      // The graph route's travel time, as finish() counts it: the latest scenario's.
+      double latest = -infeasible_time;
+      for (std::size_t k = 0; k < K; ++k) latest = std::max(latest, found.times[found.times.size() - K + k]);
+      result.graph_travel_time = latest - depart;
+    }
   } else {
     result.mission_name = mission_.name;
     if (mission_.geodetic) result.geo = GeoReference{mission_.geodetic->origin, mission_.geodetic->start_epoch};
@@ -197,6 +230,8 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     for (std::size_t k = 0; k < K && summary.no_route_scenario.empty(); ++k) {
       PlanRequest single;
       single.depart_time = depart;
+      single.start = start;
+      single.explain = false;
       if (planners_[k]->plan(single).status != SearchStatus::ok) {
         summary.no_route_scenario = mission_.scenarios->scenarios[k].name;
       }
@@ -225,6 +260,29 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   result.stats.search_seconds = search_seconds;
   result.stats.total_seconds = seconds_since(t_total);
   return result;
+}
+
+std::shared_ptr<const Grid> ScenarioPlanner::grid_from(Vec2 start) const {
+  if (start == mission_.start) return nullptr;
+  for (std::size_t k = 0; k < planners_.size(); ++k) {
+    if (!planners_[k]->field().is_water(start.x, start.y)) {
+      throw InputError("replanning start: on land or outside the current data of scenario '" +
+                       mission_.scenarios->scenarios[k].name + "'");
+    }
+  }
+  // As Planner builds its grid: vertices on land, without data or (geodetic)
+  // outside the lon/lat region are dropped, in the first scenario's field.
+  const Planner& first = *planners_.front();
+  std::function<bool(Vec2)> navigable;
+  if (mission_.geodetic || first.field().land_sampling_step() > 0.0) {
+    std::optional<LocalFrame> frame;
+    if (mission_.geodetic) frame.emplace(mission_.geodetic->origin.lon, mission_.geodetic->origin.lat);
+    navigable = [this, frame, &first](Vec2 p) {
+      if (frame && !mission_.geodetic->contains(frame->to_geo(p))) return false;
+      return first.field().is_water(p.x, p.y);
+    };
+  }
+  return std::make_shared<Grid>(mission_.region, mission_.grid, start, mission_.goal, navigable);
 }
 
 RobustSearchOutcome ScenarioPlanner::route_profiles(const std::vector<Vec2>& positions, double depart,
