@@ -196,6 +196,16 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         const double drop = h(u, k) - h(heads[i], k);
         earliest[i * K + k] = std::max(own[k], own[k] + drop - 1e-9 * (1.0 + std::abs(own[k]) + std::abs(drop)));
       }
+      // A head that no pair can serve is not flown at all: the earliest
+      // arrivals already cannot beat the best route, or a label there is no
+      // later than them in every scenario (so it dominates every pair).
+      const double* e = &earliest[i * K];
+      bool hopeless = key_of(e, heads[i]) > best;
+      for (std::size_t j = 0; j < at_node[heads[i]].size() && !hopeless; ++j) {
+        hopeless = no_later(&arrivals[static_cast<std::size_t>(at_node[heads[i]][j]) * K], e, K);
+      }
+      if (hopeless) std::fill(alive.begin() + static_cast<std::ptrdiff_t>(i * P),
+                              alive.begin() + static_cast<std::ptrdiff_t>((i + 1) * P), 0);
     }
     // Scenario by scenario: a pair that fails in one is not flown in the
     // next. For the worst case, the scenario whose bound on the objective is
