@@ -360,10 +360,10 @@ int run_plan_scenarios(Mission mission, const PlanOptions& options, const Execut
       const PlanResult flown = planner.evaluate(request.routes.back(), {}, eo);
       rest.travel_time = flown.status == SearchStatus::ok ? flown.scenarios->value - depart : infeasible_time;
       rest.reason = flown.status == SearchStatus::ok ? "" : "no_route";
-      rest.reason_message = flown.status == SearchStatus::ok
-                                ? ""
-                                : "no one profile per leg serves every scenario (scenario '" +
-                                      flown.scenarios->legs_scenario + "')";
+      const std::string& cannot = flown.scenarios->no_route_scenario;
+      rest.reason_message = flown.status == SearchStatus::ok ? ""
+                            : cannot.empty()                 ? "no one profile per leg serves every scenario"
+                                                             : "it cannot be flown in scenario '" + cannot + "'";
     } catch (const InputError& e) {
       rest.travel_time = infeasible_time;
       rest.reason = "land";

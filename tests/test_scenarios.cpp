@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <queue>
 #include <random>
 #include <span>
@@ -721,6 +722,19 @@ TEST(ScenarioReplan, NeverWorseThanFlyingOnAlongThePreviousRoute) {
         simulate_route(planner.traverser(k), route_positions(replanned), profiles, *request.depart_time);
     EXPECT_EQ(t.back(), replanned.scenarios->scenarios[k].arrival_time);
   }
+  // On three threads, the same route and times bit for bit.
+  ExecutorConfig config;
+  config.kind = ExecutorKind::threads;
+  config.workers = 3;
+  const std::unique_ptr<ScenarioExecutor> threads = make_scenario_executor(planner.traversers(), config);
+  ScenarioRequest on_threads = request;
+  on_threads.executor = threads.get();
+  const PlanResult t = planner.plan(on_threads);
+  expect_same_route(replanned, t, false);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(t.scenarios->scenarios[k].arrival_time, replanned.scenarios->scenarios[k].arrival_time);
+  }
+  EXPECT_EQ(t.stats.profile_evaluations, replanned.stats.profile_evaluations);
   // A start on land in one scenario (here: outside every field's data) is bad input.
   ScenarioRequest outside;
   outside.start = Vec2{30.0, 0.0};
