@@ -173,12 +173,17 @@ PyResult plan(const Mission& given, const std::vector<std::string>& current, con
       throw InputError("executor '" + o.executor + "': MPI runs under mpirun with the command-line tool");
     }
     if (mission.scenarios) {
-      if (!o.from.empty()) throw InputError("--from: replanning is not available for missions with <scenarios>");
       Mission m = mission;
       if (o.refine) m.search.refine = *o.refine;
       const ScenarioPlanner planner(std::move(m));
-      PlanRun run = run_plan_scenarios(planner, config, replanning_request(planner.scenario(0), "", o.at).depart_time,
-                                       o.depart_window, static_cast<std::size_t>(o.max_labels), &progress);
+      // from_ and at as for one scenario (the first one's clock and frame), as the CLI does.
+      const PlanRequest single = replanning_request(planner.scenario(0), o.from, o.at);
+      ScenarioRequest request;
+      request.depart_time = single.depart_time;
+      request.start = single.start;
+      request.max_labels_per_node = static_cast<std::size_t>(o.max_labels);
+      request.progress = &progress;
+      PlanRun run = run_plan_scenarios(planner, config, request, o.depart_window);
       finish_plan_result(planner.scenario(0), run.result, std::nullopt, config,
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       out.result = std::move(run.result);

@@ -122,16 +122,22 @@ PlanRun run_plan_local(const Planner& planner, const PlanRequest& base, const Ex
 PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
                            std::optional<double> depart_time, const std::string& depart_window,
                            std::size_t max_labels_per_node, SearchProgress* progress) {
+  ScenarioRequest request;
+  request.max_labels_per_node = max_labels_per_node;
+  request.depart_time = depart_time;
+  request.progress = progress;
+  return run_plan_scenarios(planner, config, request, depart_window);
+}
+
+PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config, const ScenarioRequest& base,
+                           const std::string& depart_window) {
   if (config.level != ParallelLevel::expansion) {
     throw InputError(std::string("--level ") + to_string(config.level) +
                      ": missions with <scenarios> run at the expansion level");
   }
   const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(planner.traversers(), config);
-  ScenarioRequest request;
+  ScenarioRequest request = base;
   request.executor = executor.get();
-  request.max_labels_per_node = max_labels_per_node;
-  request.depart_time = depart_time;
-  request.progress = progress;
   PlanRun run;
   if (depart_window.empty()) {
     run.result = planner.plan(request);
@@ -142,7 +148,7 @@ PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig&
       departure_times(parse_departure_window(depart_window, mission_clock(planner.mission())));
   for (std::size_t i = 0; i < departures.size(); ++i) {
     const double t = departures[i];
-    if (progress) progress->on_search(i + 1, departures.size());
+    if (request.progress) request.progress->on_search(i + 1, departures.size());
     request.depart_time = t;
     PlanResult r = planner.plan(request);
     const double travel = r.status == SearchStatus::ok ? r.scenarios->value - t : infeasible_time;
