@@ -57,6 +57,7 @@ struct ProfileWalk {
   double t = 0.0;         // time there
   double across = 0.0;    // |current across the track| there
   double along = 0.0;     // current along the track there
+  double speed = 0.0;     // the profile's speed through water
 };
 
 ProfileWalk walk(const Planner& planner, Vec2 a, Vec2 b, double t0, std::size_t profile,
@@ -70,7 +71,10 @@ ProfileWalk walk(const Planner& planner, Vec2 a, Vec2 b, double t0, std::size_t 
     w.reason = NoRouteReason::land;
     return w;
   }
-  const double V = traverser.settings().vehicle_speed;
+  // The profile's own speed (<vehicle profile_speeds> or <band_speed>), else the vehicle's.
+  const double own = traverser.profiles()[profile].speed;
+  const double V = own > 0.0 ? own : traverser.settings().vehicle_speed;
+  w.speed = V;
   const double length = norm(b - a);
   const Vec2 e = (1.0 / length) * (b - a);
   constexpr int steps = 200;
@@ -110,7 +114,7 @@ ProfileWalk walk(const Planner& planner, Vec2 a, Vec2 b, double t0, std::size_t 
 
 std::string reason_text(const Planner& planner, const ProfileWalk& w, const std::optional<std::pair<double, double>>& range) {
   const Mission& m = planner.mission();
-  const double V = planner.traverser().settings().vehicle_speed;
+  const double V = w.speed > 0.0 ? w.speed : planner.traverser().settings().vehicle_speed;
   switch (w.reason) {
     case NoRouteReason::land:
       if (w.reached < 0.0) return "land, or water too shallow for every dive profile and the bottom margin, on the way";

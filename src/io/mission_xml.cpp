@@ -279,6 +279,63 @@ void read_dive_profiles(const pugi::xml_node& node, const std::string& source, M
   m.dive_profiles = c;
 }
 
+// <vehicle>'s speed table by band (<band_speed> children): resolved here, at
+// load time, to one speed per dive profile, so that the search, the bounds,
+// the guidance model and the exports all see profile_speeds only.
+void read_band_speeds(const pugi::xml_node& node, const std::string& source, Mission& m) {
+  const XmlElementReader vehicle(node, source);
+  struct Row {
+    double climb_min, climb_max, dive_min, dive_max, speed;
+  };
+  std::vector<Row> rows;
+  for (const pugi::xml_node& child : node.children()) {
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
+      if (std::string(child.value()).find_first_not_of(" \t\r\n") != std::string::npos) {
+        throw InputError(vehicle.where() + ": unexpected text inside (<vehicle> takes <band_speed> elements only)");
+      }
+      continue;
+    }
+    if (child.type() != pugi::node_element) continue;
+    if (std::string(child.name()) != "band_speed") {
+      throw InputError(vehicle.where() + ": unexpected element <" + std::string(child.name()) +
+                       "> inside (<vehicle> takes <band_speed> elements only)");
+    }
+    const XmlElementReader r(child, source);
+    r.reject_unknown_attributes({"climb_to_min", "climb_to_max", "dive_to_min", "dive_to_max", "speed"});
+    r.reject_content();
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    Row row{r.number_or("climb_to_min", -inf), r.number_or("climb_to_max", inf), r.number_or("dive_to_min", -inf),
+            r.number_or("dive_to_max", inf), r.required_number("speed")};
+    if (!(row.speed > 0.0) || row.speed > max_vehicle_speed) {
+      r.fail("speed", "must be > 0 and <= 1e6 (length units per time unit; m/s)");
+    }
+    if (row.climb_min > row.climb_max) r.fail("climb_to_max", "must be >= climb_to_min (m)");
+    if (row.dive_min > row.dive_max) r.fail("dive_to_max", "must be >= dive_to_min (m)");
+    rows.push_back(row);
+  }
+  if (rows.empty()) return;
+  if (vehicle.optional_text("profile_speeds")) {
+    vehicle.fail("profile_speeds", "give either profile_speeds or <band_speed> rows, not both");
+  }
+  if (!m.dive_profiles) {
+    throw InputError(vehicle.where() + ": <band_speed> needs <dive_profiles> (without it the one band is the "
+                     "field's depth range; give <vehicle speed> instead)");
+  }
+  // Each profile takes the first row whose ranges (inclusive, m) hold its band.
+  for (const DiveProfile& p : make_dive_profiles(*m.dive_profiles)) {
+    const auto row = std::find_if(rows.begin(), rows.end(), [&](const Row& r) {
+      return p.climb_to >= r.climb_min && p.climb_to <= r.climb_max && p.dive_to >= r.dive_min && p.dive_to <= r.dive_max;
+    });
+    if (row == rows.end()) {
+      std::ostringstream band;
+      band << p.climb_to << "-" << p.dive_to;
+      throw InputError(vehicle.where() + ": no <band_speed> row holds the dive profile " + band.str() +
+                       " m (climb_to-dive_to); every profile of <dive_profiles> needs one");
+    }
+    m.vehicle.profile_speeds.push_back(row->speed);
+  }
+}
+
 bool read_bool(const XmlElementReader& r, const char* attribute, bool fallback) {
   const auto text = r.optional_text(attribute);
   if (!text) return fallback;
@@ -424,7 +481,6 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
 
   const XmlElementReader vehicle(required_child(root, "vehicle", source), source);
   vehicle.reject_unknown_attributes({"speed", "bottom_margin", "profile_speeds"});
-  vehicle.reject_content();
   m.vehicle.speed = vehicle.required_number("speed");
   if (!(m.vehicle.speed > 0.0)) vehicle.fail("speed", "must be > 0 (length units per time unit; m/s)");
   if (m.vehicle.speed > max_vehicle_speed) vehicle.fail("speed", "must be <= 1e6 (length units per time unit; m/s)");
@@ -445,6 +501,7 @@ Mission parse_mission(const std::string& xml, const std::string& source) {
   }
 
   if (root.child("dive_profiles")) read_dive_profiles(required_child(root, "dive_profiles", source), source, m);
+  read_band_speeds(required_child(root, "vehicle", source), source, m);
   if (!m.vehicle.profile_speeds.empty()) {
     const std::size_t profiles = m.dive_profiles ? make_dive_profiles(*m.dive_profiles).size() : 1;
     if (m.vehicle.profile_speeds.size() != profiles) {
