@@ -27,6 +27,7 @@ add_library(auvplan_core STATIC
   scenarios/robust_search.cpp
   scenarios/scenario_executor.cpp
   scenarios/scenario_planner.cpp
+  refine/band_changes.cpp
   refine/rest_of_route.cpp
   refine/route_refiner.cpp
   core/planner.cpp

@@ -12,6 +12,8 @@
 
 #include "auvplan/auvplan.hpp"
 #include "auvplan/guidance.hpp"
+#include "auvplan/refine.hpp"
+#include "band_swap_field.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -231,6 +233,49 @@ TEST(Guidance, BandChangeMakesItSurface) {
   EXPECT_EQ(changed.band_changes, 1u);
   EXPECT_EQ(changed.surfacings.front().reason, "band_change");
   EXPECT_NEAR(changed.travel_time - same.travel_time, c.surface_time, 1e-6);
+}
+
+TEST(Guidance, BandChangeCostAgreesWithTheGuidedSurfacing) {
+  // The current swaps band at the middle waypoint: the planner's programme
+  // (choose_bands, refine.hpp) with band_change_cost = surface_time changes
+  // band there, and the guided glider, surfacing only for that change (no
+  // interval, no waypoint surfacings, the forecast's estimate, a drift-free
+  // surface), takes the same time, less about the radius reached early at
+  // each end.
+  const double L = 20000.0, V = 0.5, a = 0.1, cost = 900.0, radius = 1.0;
+  // The swap a little before the waypoint: the glider surfaces there by dead
+  // reckoning one radius early, and must meet the new band's current on
+  // diving again (its estimate is the old band's).
+  const double swap = L / 2 - 2.0 * radius;
+  const auto field = std::make_shared<auvplan::testing::BandSwapField>(swap, a);
+  TraverseSettings settings;
+  settings.vehicle_speed = V;
+  settings.max_step = 1000.0;
+  const EdgeTraverser traverser(field, {{0.0, 200.0}, {0.0, 50.0}}, settings);
+  const std::vector<Vec2> points{{0.0, 0.0}, {L / 2, 0.0}, {L, 0.0}};
+  TraverseCounters counters;
+  const BandChoice bands = choose_bands(traverser, points, 0.0, cost, counters);
+  ASSERT_EQ(bands.changes, 1u);
+  EXPECT_NEAR(bands.arrival(), swap / (V + a) + 2.0 * radius / V + cost + (L / 2) / (V + a), 1e-4);
+
+  GuidanceConfig c = slocum();
+  c.surface_interval = 1e6;
+  c.surface_time = cost;
+  c.waypoint_radius = radius;
+  c.surface_at_waypoints = false;
+  c.initial_estimate_forecast = true;
+  GuidedRoute route;
+  route.waypoints = points;
+  for (const int p : bands.profiles) route.bands.push_back(traverser.profiles()[static_cast<std::size_t>(p)]);
+  const GuidedFlight f = fly_guided(*field, c, route, 0.0, GuidanceLimits{V, 1e7, std::nullopt});
+  ASSERT_TRUE(f.reached) << f.reason_message;
+  EXPECT_EQ(f.band_changes, bands.changes);
+  ASSERT_EQ(f.surfacings.size(), 2u);
+  EXPECT_EQ(f.surfacings.front().reason, "band_change");
+  EXPECT_EQ(f.time_at_surface, cost);
+  // The guided glider is early by at most the two radii at its pace (and the
+  // few metres before the middle waypoint flown on the deep band's estimate).
+  EXPECT_NEAR(f.travel_time, bands.arrival(), 4.0 * radius / V);
 }
 
 TEST(Guidance, BandMeanCurrentIsWhatTheGliderMeets) {
@@ -551,6 +596,148 @@ TEST(GuidanceMission, ProfileSpeedsReachSearchGuidanceAndBounds) {
       EXPECT_NE(std::string(e.what()).find("profile_speeds"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(GuidanceMission, BandSpeedTableResolvesToOneSpeedPerProfile) {
+  // Three bands 0-200, 0-150, 0-100 m; the table by dive-to depth gives the
+  // deepest 0.4 and the others 0.3 (first row that holds a band wins).
+  const std::string profiles = R"(<dive_profiles z_min="0" z_max="200" z_climb_to_max="0" z_min_range="100"
+      n_climb_to_levels="1" n_dive_to_levels="3"/>)";
+  const auto mission = [&](const std::string& table, const std::string& attributes = "") {
+    std::string xml = metric_mission(profiles);
+    const std::string from = R"(<current model="uniform" u="0.05" v="0.05"/>)";
+    xml.replace(xml.find(from), from.size(), R"(<current model="uniform"/>)");
+    const std::string vehicle = R"(<vehicle speed="0.3"/>)";
+    xml.replace(xml.find(vehicle), vehicle.size(), R"(<vehicle speed="0.3" )" + attributes + ">" + table + "</vehicle>");
+    return xml;
+  };
+  const std::string table = R"(<band_speed dive_to_min="175" speed="0.4"/><band_speed dive_to_max="175" speed="0.3"/>)";
+  const Mission m = parse_mission(mission(table), "m");
+  EXPECT_EQ(m.vehicle.profile_speeds, (std::vector<double>{0.4, 0.3, 0.3}));
+  EXPECT_EQ(fastest_speed(m.vehicle), 0.4);
+  // The same as the list per profile, bit for bit, in the search.
+  const Mission listed = parse_mission(mission("", R"(profile_speeds="0.4 0.3 0.3")"), "m");
+  PlanRequest request;
+  request.refine = false;
+  const PlanResult a = Planner(m).plan(request);
+  const PlanResult b = Planner(listed).plan(request);
+  ASSERT_EQ(a.status, SearchStatus::ok);
+  EXPECT_EQ(a.travel_time, b.travel_time);
+  EXPECT_NEAR(a.travel_time, 30000.0 / 0.4, 1e-6 * a.travel_time);
+  // Keyed by (climb_to, dive_to) ranges as well.
+  const Mission keyed = parse_mission(
+      mission(R"(<band_speed climb_to_min="0" climb_to_max="0" dive_to_min="150" dive_to_max="150" speed="0.35"/>
+                 <band_speed speed="0.32"/>)"),
+      "m");
+  EXPECT_EQ(keyed.vehicle.profile_speeds, (std::vector<double>{0.32, 0.35, 0.32}));
+  // Bad tables exit 2 naming the element, the attribute and the value.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {R"(<band_speed dive_to_max="150" speed="0.3"/>)", "no <band_speed> row holds the dive profile 0-200"},
+      {R"(<band_speed speed="0"/>)", "<band_speed speed=\"0\">"},
+      {R"(<band_speed speed="fast"/>)", "<band_speed speed=\"fast\">"},
+      {R"(<band_speed/>)", "speed"},
+      {R"(<band_speed dive_to_min="150" dive_to_max="100" speed="0.3"/>)", "dive_to_max"},
+      {R"(<band_speed dive_to="100" speed="0.3"/>)", "dive_to"},
+      {R"(<speed_row speed="0.3"/>)", "<speed_row>"},
+  };
+  for (const auto& [row, expect] : bad) {
+    SCOPED_TRACE(row);
+    try {
+      (void)parse_mission(mission(row), "bad.xml");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.xml"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    (void)parse_mission(mission(table, R"(profile_speeds="0.4 0.3 0.3")"), "bad.xml");
+    ADD_FAILURE() << "accepted both";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not both"), std::string::npos) << e.what();
+  }
+  // Without <dive_profiles> there is no table to key.
+  std::string plain = metric_mission("");
+  plain.replace(plain.find(R"(<vehicle speed="0.3"/>)"), 22, R"(<vehicle speed="0.3"><band_speed speed="0.3"/></vehicle>)");
+  EXPECT_THROW((void)parse_mission(plain, "bad.xml"), InputError);
+  // On the command line: exit code 2.
+  const auvplan::testing::TempDir dir;
+  const std::string file = dir.file("bad.xml");
+  {
+    std::ofstream out(file);
+    out << mission(R"(<band_speed speed="-1"/>)");
+  }
+  const auto r = auvplan::testing::run_cli({"plan", file, "--quiet"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("<band_speed speed=\"-1\">"), std::string::npos) << r.err;
+}
+
+TEST(GuidanceMission, NoRouteDiagnosisUsesTheProfilesSpeed) {
+  // A head current of 0.45 m/s stalls every band; the diagnosis names the
+  // speed of the band that gets furthest (the first: 0.4), not the vehicle's 0.3.
+  std::string xml = metric_mission(R"(<dive_profiles z_min="0" z_max="200" z_climb_to_max="0" z_min_range="100"
+      n_climb_to_levels="1" n_dive_to_levels="2"/>)");
+  const std::string from = R"(<current model="uniform" u="0.05" v="0.05"/>)";
+  xml.replace(xml.find(from), from.size(), R"(<current model="uniform" u="-0.45"/>)");
+  const std::string vehicle = R"(<vehicle speed="0.3"/>)";
+  xml.replace(xml.find(vehicle), vehicle.size(),
+              R"(<vehicle speed="0.3"><band_speed dive_to_min="200" speed="0.4"/><band_speed speed="0.35"/></vehicle>)");
+  const Planner planner(parse_mission(xml, "m"));
+  PlanRequest request;
+  request.explain = true;
+  const PlanResult r = planner.plan(request);
+  ASSERT_EQ(r.status, SearchStatus::no_route);
+  EXPECT_NE(r.reason_message.find("(speed 0.4"), std::string::npos) << r.reason_message;
+  EXPECT_EQ(r.reason_message.find("(speed 0.3 "), std::string::npos) << r.reason_message;
+}
+
+TEST(GuidanceMission, BandChangeCostIsChargedOnTheLofotenForecast) {
+  // The straight line of the Lofoten example in 12 legs, flown on the real
+  // forecast: without a cost each leg takes its best band; with one, a leg
+  // after a change departs exactly the cost after the arrival before it, and
+  // the total is between the free choice and the free choice charged.
+  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
+  const std::string data = R"(path="data/)";
+  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
+  const double cost = 1800.0;
+  std::string charged = xml;
+  charged.replace(charged.find("</mission>"), 10,
+                  R"(<guidance model="ideal" band_change_cost=")" + std::to_string(cost) + R"("/></mission>)");
+  const Planner free_planner(parse_mission(xml, "lofoten.xml"));
+  const Planner charged_planner(parse_mission(charged, "lofoten.xml"));
+  const Vec2 a = free_planner.mission().start;
+  const Vec2 b = free_planner.mission().goal;
+  std::vector<Vec2> points;
+  for (int i = 0; i <= 12; ++i) points.push_back(a + (i / 12.0) * (b - a));
+  const PlanResult f = free_planner.evaluate(points);
+  const PlanResult c = charged_planner.evaluate(points);
+  ASSERT_EQ(f.status, SearchStatus::ok);
+  ASSERT_EQ(c.status, SearchStatus::ok);
+  const auto changed = [](const Leg& x, const Leg& y) { return x.climb_to != y.climb_to || x.dive_to != y.dive_to; };
+  std::size_t free_changes = 0;
+  for (std::size_t i = 1; i < f.legs.size(); ++i) {
+    free_changes += changed(f.legs[i - 1], f.legs[i]) ? 1 : 0;
+    EXPECT_EQ(f.legs[i].depart, f.legs[i - 1].arrive);
+  }
+  ASSERT_GT(free_changes, 0u) << "the test needs a route whose best bands change";
+  EXPECT_EQ(f.band_changes, 0u);
+  EXPECT_EQ(c.band_change_cost, cost);
+  std::size_t changes = 0;
+  for (std::size_t i = 1; i < c.legs.size(); ++i) {
+    const bool change = changed(c.legs[i - 1], c.legs[i]);
+    changes += change ? 1 : 0;
+    EXPECT_EQ(c.legs[i].depart, c.legs[i - 1].arrive + (change ? cost : 0.0)) << i;
+  }
+  EXPECT_EQ(c.band_changes, changes);
+  EXPECT_LE(changes, free_changes);  // 30 min a change: no more changes than free
+  EXPECT_GE(c.travel_time, f.travel_time - 1e-6 * f.travel_time);
+  EXPECT_LE(c.travel_time, f.travel_time + cost * static_cast<double>(free_changes) + 1e-6 * f.travel_time);
+  EXPECT_EQ(c.arrival_time, c.legs.back().arrive);
+  // The JSON says what was charged; a mission without the cost says nothing.
+  const auto j = nlohmann::json::parse(result_json(c));
+  EXPECT_EQ(j["band_change_cost"], cost);
+  EXPECT_EQ(j["band_changes"], changes);
+  EXPECT_FALSE(nlohmann::json::parse(result_json(f)).contains("band_change_cost"));
 }
 
 }  // namespace

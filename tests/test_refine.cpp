@@ -7,11 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <algorithm>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "auvplan/auvplan.hpp"
+#include "band_swap_field.hpp"
 #include "route_checks.hpp"
 #include "test_support.hpp"
 
@@ -405,4 +408,106 @@ TEST(RestOfRoute, ReplanningWithItIsNeverSlowerThanFlyingOn) {
   const PlanResult again = planner.plan(request);
   ASSERT_EQ(again.status, SearchStatus::ok);
   EXPECT_LE(again.arrival_time, flown.arrival_time);
+}
+
+namespace {
+
+struct BandCase {
+  static constexpr double L = 20000.0;  // m
+  static constexpr double V = 0.5;      // m/s
+  static constexpr double a = 0.1;      // m/s
+  std::shared_ptr<const CurrentField> field = std::make_shared<auvplan::testing::BandSwapField>(L / 2, a);
+  std::vector<DiveProfile> profiles{{0.0, 200.0}, {0.0, 50.0}};  // deep (0), shallow (1)
+  EdgeTraverser traverser{field, profiles, [] {
+                            TraverseSettings s;
+                            s.vehicle_speed = V;
+                            s.max_step = 1000.0;
+                            return s;
+                          }()};
+  std::vector<Vec2> points{{0.0, 0.0}, {L / 2, 0.0}, {L, 0.0}};
+  // Changing band at X rides the current all the way; staying on either band
+  // rides it half the way.
+  static double change_time() { return L / (V + a); }
+  static double stay_time() { return 0.5 * L / (V + a) + 0.5 * L / V; }
+};
+
+}  // namespace
+
+TEST(BandChanges, ZeroCostIsTheBestProfilePerLeg) {
+  const BandCase c;
+  TraverseCounters counters;
+  const BandChoice b = choose_bands(c.traverser, c.points, 100.0, 0.0, counters);
+  ASSERT_TRUE(std::isfinite(b.arrival()));
+  EXPECT_EQ(b.profiles, (std::vector<int>{1, 0}));
+  EXPECT_EQ(b.changes, 1u);
+  EXPECT_NEAR(b.arrival() - 100.0, BandCase::change_time(), 1e-4);  // the traverser's tolerance 1e-8
+  EXPECT_EQ(b.depart[1], b.arrive[0]);
+  EXPECT_EQ(counters.profile_evaluations, 4u);  // every profile of every leg once
+}
+
+TEST(BandChanges, ACheapChangeIsPaidAndADearOneAvoided) {
+  // The change saves 0.5 L (1/V - 1/(V + a)) = 3333.3 s: paid below, avoided above.
+  const BandCase c;
+  const double saving = BandCase::stay_time() - BandCase::change_time();
+  for (const double cost : {600.0, saving - 1.0}) {
+    SCOPED_TRACE(cost);
+    TraverseCounters counters;
+    const BandChoice b = choose_bands(c.traverser, c.points, 0.0, cost, counters);
+    EXPECT_EQ(b.changes, 1u);
+    EXPECT_EQ(b.profiles, (std::vector<int>{1, 0}));
+    EXPECT_NEAR(b.arrival(), BandCase::change_time() + cost, 1e-4);
+    EXPECT_NEAR(b.depart[1] - b.arrive[0], cost, 1e-9);
+  }
+  for (const double cost : {saving + 1.0, 1e6}) {
+    SCOPED_TRACE(cost);
+    TraverseCounters counters;
+    const BandChoice b = choose_bands(c.traverser, c.points, 0.0, cost, counters);
+    EXPECT_EQ(b.changes, 0u);
+    EXPECT_EQ(b.profiles[0], b.profiles[1]);
+    EXPECT_NEAR(b.arrival(), BandCase::stay_time(), 1e-4);
+    EXPECT_EQ(b.depart[1], b.arrive[0]);
+  }
+}
+
+TEST(BandChanges, AgreesWithBruteForceOverEveryProfileSequence) {
+  // Random legs through the paper's jet with the paper's 20 profiles: the
+  // programme's arrival equals the best of all profile sequences flown with
+  // the change charged (brute force over 20^3 sequences).
+  const Planner planner(paper_mission());
+  const EdgeTraverser& t = planner.traverser();
+  std::mt19937_64 rng(test_seed());
+  std::uniform_real_distribution<double> ux(planner.mission().region.x_min, planner.mission().region.x_max);
+  std::uniform_real_distribution<double> uy(planner.mission().region.y_min, planner.mission().region.y_max);
+  for (int trial = 0; trial < 2; ++trial) {
+    std::vector<Vec2> points;
+    for (int k = 0; k < 4; ++k) points.push_back({ux(rng), uy(rng)});
+    const double cost = 0.05 * norm(points[1] - points[0]) / t.settings().vehicle_speed;
+    TraverseCounters counters;
+    const BandChoice b = choose_bands(t, points, 0.0, cost, counters);
+    const std::size_t P = t.profile_count();
+    double best = infeasible_time;
+    for (std::size_t p0 = 0; p0 < P; ++p0) {
+      for (std::size_t p1 = 0; p1 < P; ++p1) {
+        for (std::size_t p2 = 0; p2 < P; ++p2) {
+          const std::size_t seq[3] = {p0, p1, p2};
+          double time = 0.0;
+          for (std::size_t i = 0; i < 3 && std::isfinite(time); ++i) {
+            if (i > 0) {
+              const auto x = t.band_on_edge(points[i - 1], points[i], seq[i - 1]);
+              const auto y = t.band_on_edge(points[i], points[i + 1], seq[i]);
+              if (x && y && (x->climb_to != y->climb_to || x->dive_to != y->dive_to)) time += cost;
+            }
+            time += t.travel_time(points[i], points[i + 1], time, seq[i], counters);
+          }
+          best = std::min(best, time);
+        }
+      }
+    }
+    SCOPED_TRACE(trial);
+    if (!std::isfinite(best)) {
+      EXPECT_FALSE(std::isfinite(b.arrival()));
+      continue;
+    }
+    EXPECT_NEAR(b.arrival(), best, 1e-6 * best);
+  }
 }

@@ -105,6 +105,11 @@ struct PlanResult {
   double distance = 0.0;       // sum of leg lengths (length units)
   std::vector<Leg> legs;
   std::vector<DiveProfile> profiles;
+  /// <guidance band_change_cost> (time units; 0: none): the legs' bands were
+  /// chosen with each change charged this (choose_bands, refine.hpp), and a
+  /// leg after a change departs this much after the arrival before it.
+  double band_change_cost = 0.0;
+  std::size_t band_changes = 0;  // changes charged (0 when band_change_cost is 0)
   PlanStats stats;
   /// Evaluations only: the first leg that cannot be flown (its arrive and those
   /// after it are infinite); empty when every leg is feasible.

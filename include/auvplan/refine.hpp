@@ -27,6 +27,7 @@
 #include "auvplan/geometry.hpp"
 #include "auvplan/parallel.hpp"
 #include "auvplan/search.hpp"
+#include "auvplan/traverse.hpp"
 
 namespace auvplan {
 
@@ -79,6 +80,28 @@ using WaypointCheck = std::function<bool(Vec2)>;
 [[nodiscard]] RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& admissible,
                                      const RefineSettings& settings, EdgeCostExecutor& executor,
                                      RefineStats* stats = nullptr, SearchProgress* progress = nullptr);
+
+/// Each leg's profile for fixed waypoints when a change of band between
+/// consecutive legs costs `change_cost` (time units; a Slocum changes its yo
+/// only at a surfacing). `depart[i]` is when leg i leaves points[i]: the
+/// arrival there, plus change_cost where leg i's band differs from leg i-1's
+/// (bands compared as flown, clipped by the bottom: EdgeTraverser::band_on_edge).
+struct BandChoice {
+  std::vector<int> profiles;   // per leg; -1 where the route is infeasible
+  std::vector<double> depart;  // per leg (time units)
+  std::vector<double> arrive;  // per leg (time units); infeasible_time when infeasible
+  std::size_t changes = 0;     // band changes, each charged change_cost
+  [[nodiscard]] double arrival() const noexcept { return arrive.empty() ? infeasible_time : arrive.back(); }
+};
+
+/// The exact dynamic programme over (leg, profile) (docs/design.md, "Band
+/// changes"): with FIFO legs the earliest arrival at waypoint i + 1 on
+/// profile p comes from the earliest departure on p, which is the earliest of
+/// arriving on the same band and arriving on any other plus change_cost. Ties
+/// go to no change, then to the lower profile index. Costs every profile of
+/// every leg once (serially: the result is the same on every executor).
+[[nodiscard]] BandChoice choose_bands(const EdgeTraverser& traverser, std::span<const Vec2> points, double depart,
+                                      double change_cost, TraverseCounters& counters);
 
 /// The rest of a route being flown, for replanning from `from` on: `from`,
 /// then the route's waypoints after the point of the route nearest to `from`

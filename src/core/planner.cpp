@@ -60,6 +60,8 @@ std::shared_ptr<const CurrentField> make_mission_field(const Mission& m) {
   return field::load_netcdf_field(config);
 }
 
+double band_change_cost(const Mission& m) { return m.guidance ? m.guidance->band_change_cost : 0.0; }
+
 void check_in_water(const Mission& m, const CurrentField& field, Vec2 p, const char* element) {
   if (field.is_water(p.x, p.y)) return;
   std::ostringstream msg;
@@ -94,6 +96,31 @@ Leg make_leg(const EdgeTraverser& traverser, Vec2 from, Vec2 to, double depart, 
   leg.ground_speed = std::isfinite(arrive) ? leg.length / (arrive - depart) : 0.0;
   if (std::isfinite(depart)) leg.heading_deg = traverser.kinematics(from, to, from, depart, index).heading_deg;
   return leg;
+}
+
+// <guidance band_change_cost>: the bands of the route's legs chosen again with
+// each change charged (the search and the sweeps do not see the cost; this
+// choice is exact for the route's waypoints). Nothing changes when it is 0.
+static void charge_band_changes(const EdgeTraverser& traverser, double cost, PlanResult& result) {
+  if (!(cost > 0.0) || result.legs.empty() || !std::isfinite(result.arrival_time)) return;
+  const std::vector<Vec2> points = route_positions(result);
+  TraverseCounters counters;
+  const BandChoice choice = choose_bands(traverser, points, result.depart_time, cost, counters);
+  result.stats.profile_evaluations += counters.profile_evaluations;
+  result.stats.integration_steps += counters.integration_steps;
+  result.band_change_cost = cost;
+  // With FIFO legs the programme is never later than the legs as they are
+  // (they are one of its choices, charged); where rounding says otherwise the
+  // legs stay and their changes are charged as they are.
+  if (!std::isfinite(choice.arrival())) return;
+  result.legs.clear();
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    result.legs.push_back(make_leg(traverser, points[i], points[i + 1], choice.depart[i], choice.arrive[i],
+                                   choice.profiles[i]));
+  }
+  result.band_changes = choice.changes;
+  result.arrival_time = choice.arrival();
+  result.travel_time = result.arrival_time - result.depart_time;
 }
 
 std::vector<DiveProfile> mission_profiles(const Mission& mission, const CurrentField& field) {
@@ -226,6 +253,7 @@ PlanResult Planner::plan(const PlanRequest& request) const {
     }
     result.arrival_time = route.times.back();
     result.travel_time = result.arrival_time - depart;
+    charge_band_changes(*traverser_, band_change_cost(mission_), result);
   } else {
     result.arrival_time = infeasible_time;
     result.travel_time = infeasible_time;
@@ -371,6 +399,7 @@ PlanResult Planner::evaluate(std::span<const Vec2> waypoints, const EvaluateOpti
   }
   result.arrival_time = t;
   result.travel_time = t - result.depart_time;
+  if (!fixed && result.status == SearchStatus::ok) charge_band_changes(traverser, band_change_cost(mission_), result);
   result.stats.edges_evaluated = waypoints.size() - 1;
   result.stats.profile_evaluations = counters.profile_evaluations;
   result.stats.integration_steps = counters.integration_steps;

@@ -250,6 +250,10 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
   if (from_search(r)) j["graph_travel_time"] = finite_or_null(r.graph_travel_time);
   j["arrival_time"] = finite_or_null(r.arrival_time);
   j["distance"] = r.distance;
+  if (r.band_change_cost > 0.0) {
+    j["band_change_cost"] = r.band_change_cost;
+    j["band_changes"] = r.band_changes;
+  }
   std::optional<LocalFrame> frame;
   if (r.geo) {
     frame = r.geo->frame();
