@@ -217,6 +217,12 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
   std::optional<GuidedFlight> route_flight;
   PlanResult exported;
   ExportOptions export_options;
+  if (mission.guidance) {
+    // The .mi missions surface as the guidance model does.
+    export_options.mi_surface_interval_s = mission.guidance->surface_interval;
+    export_options.mi_surface_at_waypoints = mission.guidance->surface_at_waypoints;
+    export_options.mi_current_correction = mission.guidance->current_correction;
+  }
   if (result.status == SearchStatus::ok && !result.scenarios && mission.guidance &&
       mission.guidance->model != GuidanceModel::ideal) {
     route_flight = fly_plan(planner, result, *mission.guidance);

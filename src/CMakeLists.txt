@@ -39,6 +39,7 @@ add_library(auvplan_core STATIC
   io/geo_frame.cpp
   io/route_export.cpp
   io/slocum_format.cpp
+  io/slocum_mission.cpp
   io/guidance_json.cpp
   io/route_reader.cpp
   io/safe_input.cpp

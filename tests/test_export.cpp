@@ -386,6 +386,79 @@ TEST(YoExport, OneFilePerDiveProfileWithTheRouteDepths) {
   EXPECT_EQ(numbered.size(), 4u);
 }
 
+// --- Slocum missions (.mi) ----------------------------------------------------------------
+
+TEST(MissionExport, OneMissionPerBandSegmentRunInSequence) {
+  TempDir dir;
+  // shallow, deep, deep, shallow: three segments, two band changes.
+  PlanResult r = geo_route({13.6, 67.3}, zigzag(4), {shallow, deep, deep, shallow});
+  std::vector<std::string> warnings;
+  ExportOptions options;
+  options.mi_surface_interval_s = 7200.0;
+  options.mi_surface_at_waypoints = false;
+  const auto files = export_route(r, ExportFormat::mission, dir.folder(), options, &warnings);
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"band01.mi", "band02.mi", "band03.mi", "goto_l10.ma",
+                                                      "goto_l11.ma", "goto_l12.ma", "mission_plan.txt", "yo10.ma",
+                                                      "yo11.ma"}));
+  EXPECT_EQ(files.size(), 9u);
+  const char* yo_of[] = {"10", "11", "10"};
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    const std::string mi = read_text(dir.file("band0" + std::to_string(k + 1) + ".mi"));
+    for (const std::string& arg :
+         {std::string("behavior: abend\n"), std::string("behavior: goto_list\n    b_arg: args_from_file(enum) 1") +
+                                                 std::to_string(k),
+          std::string("behavior: yo\n    b_arg: args_from_file(enum) ") + yo_of[k],
+          std::string("b_arg: start_when(enum) 3 "), std::string("b_arg: end_action(enum) 0 "),
+          std::string("b_arg: when_secs(sec) 7200 "), std::string("sensor: u_use_current_correction(nodim) 1"),
+          std::string("behavior: prepare_to_dive\n"), std::string("behavior: sensors_in\n")}) {
+      EXPECT_NE(mi.find(arg), std::string::npos) << arg << "\n" << mi;
+    }
+    // No surfacing at every waypoint when the guidance does not surface there.
+    EXPECT_EQ(mi.find("b_arg: start_when(enum) 8"), std::string::npos) << mi;
+    // No line but comments, sensor:, behavior: and b_arg: lines.
+    std::istringstream lines(mi);
+    for (std::string line; std::getline(lines, line);) {
+      const auto first = line.find_first_not_of(" \t");
+      const std::string t = first == std::string::npos ? std::string() : line.substr(first);
+      if (t.empty() || t[0] == '#') continue;
+      EXPECT_TRUE(t.rfind("sensor: ", 0) == 0 || t.rfind("behavior: ", 0) == 0 || t.rfind("b_arg: ", 0) == 0) << t;
+    }
+  }
+  // The goto files round-trip: together they are the goto export's waypoints,
+  // each part starting where the one before ended.
+  const std::vector<GotoWaypoint> all = goto_waypoints(r);
+  std::vector<GeoPoint> back;
+  for (int k = 0; k < 3; ++k) {
+    const RouteWaypoints part = read_route(dir.file("goto_l1" + std::to_string(k) + ".ma"));
+    ASSERT_TRUE(part.includes_start);
+    if (k > 0) {
+      EXPECT_NEAR(part.lonlat.front().lon, back.back().lon, 1e-4 * minute_deg);
+      EXPECT_NEAR(part.lonlat.front().lat, back.back().lat, 1e-4 * minute_deg);
+    }
+    back.insert(back.end(), part.lonlat.begin() + 1, part.lonlat.end());
+  }
+  ASSERT_EQ(back.size(), all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_NEAR(back[i].lon, all[i].position.lon, 1e-4 * minute_deg);  // DDDMM.MMMM
+    EXPECT_NEAR(back[i].lat, all[i].position.lat, 1e-4 * minute_deg);
+  }
+  // The plan says which to run when.
+  const std::string plan = read_text(dir.file("mission_plan.txt"));
+  EXPECT_NE(plan.find("sequence band01.mi band02.mi band03.mi"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("2 band change(s)"), std::string::npos) << plan;
+  // One band: one mission; a second export into the folder removes the stale ones.
+  r = geo_route({13.6, 67.3}, zigzag(4), {deep});
+  (void)export_route(r, ExportFormat::mission, dir.folder());
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"band01.mi", "goto_l10.ma", "mission_plan.txt", "yo10.ma"}));
+  EXPECT_NE(read_text(dir.file("band01.mi")).find("b_arg: start_when(enum) 8"), std::string::npos);
+  EXPECT_EQ(parse_export_format("mission"), ExportFormat::mission);
+  // A cartesian result cannot be flown by a Slocum mission.
+  PlanResult flat = r;
+  flat.geo.reset();
+  EXPECT_THROW((void)export_route(flat, ExportFormat::mission, dir.folder()), InputError);
+}
+
 // --- KML, GeoJSON, GPX ---------------------------------------------------------------------
 
 std::vector<GeoPoint> parse_kml_coordinates(const std::string& text) {

@@ -16,9 +16,9 @@
 
 namespace auvplan {
 
-enum class ExportFormat { goto_list, yo, kml, geojson, gpx, csv, netcdf };
+enum class ExportFormat { goto_list, yo, kml, geojson, gpx, csv, netcdf, mission };
 
-/// "goto", "yo", "kml", "geojson", "gpx", "csv" or "netcdf". Throws InputError.
+/// "goto", "yo", "kml", "geojson", "gpx", "csv", "netcdf" or "mission". Throws InputError.
 [[nodiscard]] ExportFormat parse_export_format(const std::string& name);
 /// The name parse_export_format accepts ("goto" for goto_list).
 [[nodiscard]] const char* to_string(ExportFormat format) noexcept;
@@ -43,6 +43,11 @@ struct ExportOptions {
   double yo_dive_altitude_m = 5.0;      // d_target_altitude(m): inflect this far above the bottom; < 0: off
   double yo_pitch_deg = 26.0;           // d_pitch_value / c_pitch_value (servo on pitch), degrees
   double yo_bpump_cc = 1000.0;          // |d_bpump_value| = c_bpump_value (cc, the glider clips it)
+  // mission (.mi): from the mission's <guidance> where it has one
+  double mi_surface_interval_s = 10800.0;  // surface behaviour every when_secs (s), > 0
+  bool mi_surface_at_waypoints = true;     // surface behaviour at every waypoint hit
+  bool mi_current_correction = true;       // u_use_current_correction
+  double mi_overdepth_margin_m = 20.0;     // abend overdepth: the band's dive-to plus this (m), >= 0
   // all
   std::string mission_name;             // empty: the result's mission name
   // goto: the guided arrival at each leg's end (time units, as the result's

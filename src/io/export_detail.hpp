@@ -46,6 +46,11 @@ struct NumberedNames {
 [[nodiscard]] std::vector<OutputFile> yo_files(const PlanResult& result, const std::string& path,
                                                const ExportOptions& options, std::vector<std::string>& warnings);
 
+/// The Slocum missions of a route (src/io/slocum_mission.cpp): bandNN.mi, one
+/// per band segment, each with its goto_lNN.ma, the yoNN.ma files and
+/// mission_plan.txt, all in the folder `path`.
+[[nodiscard]] std::vector<OutputFile> mission_files(const PlanResult& result, const std::string& path,
+                                                    const ExportOptions& options, std::vector<std::string>& warnings);
 /// Parses a goto_list .ma file's text. Throws InputError "PATH: line N: ...".
 [[nodiscard]] RouteWaypoints parse_goto_list_ma(const std::string& text, const std::string& path);
 

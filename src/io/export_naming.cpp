@@ -37,13 +37,14 @@ ExportRequest parse_export_spec(const std::string& spec, const std::string& opti
   throw InputError(option + " '" + spec +
                    "': give FORMAT:PATH or a file name whose extension names the format "
                    "(.kml .gpx .geojson .json .csv .nc, goto_lNN.ma, yoNN.ma); formats: goto yo kml geojson gpx csv "
-                   "netcdf (auvplan --formats)");
+                   "netcdf mission (auvplan --formats)");
 }
 
 std::vector<std::pair<std::string, std::string>> export_format_descriptions() {
   return {
       {"goto", "Slocum goto_list mission files goto_lNN.ma (geodetic; a folder or a first file name)"},
       {"yo", "Slocum yo mission files yoNN.ma, one per dive profile (geodetic)"},
+      {"mission", "Slocum missions bandNN.mi, one per band segment, with their goto_lNN.ma and yoNN.ma (geodetic; a folder)"},
       {"kml", "KML for Google Earth: the route line and a placemark per waypoint (geodetic; .kml)"},
       {"geojson", "GeoJSON LineString and waypoint points (.geojson, .json)"},
       {"gpx", "GPX 1.1 route <rte> of <rtept> (geodetic; .gpx)"},

@@ -36,7 +36,7 @@ struct FormatName {
 constexpr FormatName format_names[] = {
     {ExportFormat::goto_list, "goto"}, {ExportFormat::yo, "yo"},   {ExportFormat::kml, "kml"},
     {ExportFormat::geojson, "geojson"}, {ExportFormat::gpx, "gpx"}, {ExportFormat::csv, "csv"},
-    {ExportFormat::netcdf, "netcdf"},
+    {ExportFormat::netcdf, "netcdf"}, {ExportFormat::mission, "mission"},
 };
 
 std::string format_list() {
@@ -574,8 +574,21 @@ void add_export(OutputTransaction& out, const PlanResult& result, ExportFormat f
     case ExportFormat::gpx: files.push_back({path, gpx(result, options)}); break;
     case ExportFormat::csv: files.push_back({path, csv(result)}); break;
     case ExportFormat::netcdf: files.push_back({path, netcdf(result, options, path)}); break;
+    case ExportFormat::mission: files = io::mission_files(result, path, options, notes); break;
   }
-  if (is_folder_export(format, path)) {
+  if (format == ExportFormat::mission) {
+    // Always a folder; earlier missions' files of the three families go.
+    const std::string folder = path.back() == '/' ? path : path + "/";
+    out.add_folder(folder);
+    std::vector<std::string> keep;
+    for (const OutputFile& f : files) keep.push_back(f.path);
+    const std::pair<const char*, const char*> families[] = {{"goto_l", ".ma"}, {"yo", ".ma"}, {"band", ".mi"}};
+    for (const auto& [prefix, extension] : families) {
+      for (std::string& stale : stale_numbered_files(folder, prefix, extension, keep)) {
+        out.remove_after_commit(std::move(stale));
+      }
+    }
+  } else if (is_folder_export(format, path)) {
     const bool go = format == ExportFormat::goto_list;
     const io::NumberedNames names = io::numbered_names(path, go ? "goto_l" : "yo",
                                                        go ? options.first_goto_number : options.first_yo_number,
@@ -606,6 +619,14 @@ std::string render_export(const PlanResult& result, ExportFormat format, const E
 
 void check_export_destination(ExportFormat format, const std::string& path, const ExportOptions& options) {
   if (path.empty()) throw InputError(std::string("format ") + to_string(format) + ": the output path is empty");
+  if (format == ExportFormat::mission) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec)) {
+      throw InputError("format mission: '" + path + "' is a file; give a folder (it may not exist yet)");
+    }
+    if (std::filesystem::is_directory(path, ec)) check_output_folder(path);
+    return;
+  }
   if (format == ExportFormat::goto_list || format == ExportFormat::yo) {
     const bool go = format == ExportFormat::goto_list;
     const io::NumberedNames names = io::numbered_names(path, go ? "goto_l" : "yo",

@@ -160,6 +160,12 @@ void check_export_options(const ExportOptions& o) {
   }
   if (o.first_goto_number < 0 || o.first_goto_number > 99) fail("first_goto_number must be in 0..99");
   if (o.first_yo_number < 0 || o.first_yo_number > 99) fail("first_yo_number must be in 0..99");
+  if (!(o.mi_surface_interval_s > 0.0) || !std::isfinite(o.mi_surface_interval_s)) {
+    fail("mi_surface_interval_s must be a time > 0 (s)");
+  }
+  if (!(o.mi_overdepth_margin_m >= 0.0) || !std::isfinite(o.mi_overdepth_margin_m)) {
+    fail("mi_overdepth_margin_m must be a depth >= 0 (m)");
+  }
   if (!(o.yo_min_climb_depth_m >= 0.0) || !std::isfinite(o.yo_min_climb_depth_m)) {
     fail("yo_min_climb_depth_m must be a depth >= 0 (m)");
   }
