@@ -202,6 +202,18 @@ void print_guided(const Mission& mission, const GuidedFlight& f) {
             << " at the surface\n";
 }
 
+// The mission's <guidance> in the exports: the .mi missions surface as the
+// guidance model does.
+ExportOptions mission_export_options(const Mission& mission) {
+  ExportOptions options;
+  if (mission.guidance) {
+    options.mi_surface_interval_s = mission.guidance->surface_interval;
+    options.mi_surface_at_waypoints = mission.guidance->surface_at_waypoints;
+    options.mi_current_correction = mission.guidance->current_correction;
+  }
+  return options;
+}
+
 int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result, const ExecutorConfig& config,
                 const std::vector<DepartureCandidate>& candidates, double cpu_seconds) {
   finish_plan_result(planner, result, base_request(planner, o).start, config,
@@ -216,13 +228,7 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
   std::optional<FlyableList> flyable;
   std::optional<GuidedFlight> route_flight;
   PlanResult exported;
-  ExportOptions export_options;
-  if (mission.guidance) {
-    // The .mi missions surface as the guidance model does.
-    export_options.mi_surface_interval_s = mission.guidance->surface_interval;
-    export_options.mi_surface_at_waypoints = mission.guidance->surface_at_waypoints;
-    export_options.mi_current_correction = mission.guidance->current_correction;
-  }
+  ExportOptions export_options = mission_export_options(mission);
   if (result.status == SearchStatus::ok && !result.scenarios && mission.guidance &&
       mission.guidance->model != GuidanceModel::ideal) {
     route_flight = fly_plan(planner, result, *mission.guidance);
@@ -429,7 +435,8 @@ int run_evaluate(const EvaluateCliOptions& o) {
   const std::optional<GuidanceConfig>& guidance = run.guidance;
   // Times print in the mission's clock (its first scenario's, for <scenarios>).
   const Mission mission = read.scenarios ? scenario_mission(read, 0) : read;
-  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
+  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints,
+                 mission_export_options(read));
   if (o.json) {
     std::cout << (guided ? guided_result_json(result, *guided, guided_route(result), *guidance) : result_json(result));
     if (guided && !guided->reached) return exit_code_no_route;

@@ -740,4 +740,31 @@ TEST(GuidanceMission, BandChangeCostIsChargedOnTheLofotenForecast) {
   EXPECT_FALSE(nlohmann::json::parse(result_json(f)).contains("band_change_cost"));
 }
 
+TEST(GuidanceMission, MissionExportSurfacesAsTheGuidanceSays) {
+  // evaluate --export mission: the .mi files take the mission's surface
+  // interval, waypoint surfacings and current correction.
+  const auvplan::testing::TempDir dir;
+  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
+  const std::string data = R"(path="data/)";
+  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
+  xml.replace(xml.find("</mission>"), 10,
+              R"(<guidance surface_interval="7200" surface_at_waypoints="false" current_correction="false"/></mission>)");
+  const std::string mission = dir.file("lofoten.xml");
+  const std::string line = dir.file("line.csv");
+  {
+    std::ofstream out(mission);
+    out << xml;
+    std::ofstream csv(line);
+    csv << "lon,lat\n13.45,66.95\n13.3,67.05\n13.0,67.2\n";
+  }
+  const std::string folder = dir.file("mi") + "/";
+  const auto r = auvplan::testing::run_cli({"evaluate", mission, line, "--export", "mission:" + folder});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string mi = auvplan::testing::read_text(folder + "band01.mi");
+  EXPECT_NE(mi.find("b_arg: when_secs(sec) 7200 "), std::string::npos) << mi;
+  EXPECT_EQ(mi.find("b_arg: start_when(enum) 8 "), std::string::npos) << mi;
+  EXPECT_NE(mi.find("sensor: u_use_current_correction(nodim) 0"), std::string::npos) << mi;
+  EXPECT_NE(auvplan::testing::read_text(folder + "mission_plan.txt").find("sequence band01.mi"), std::string::npos);
+}
+
 }  // namespace

@@ -290,8 +290,11 @@ void read_band_speeds(const pugi::xml_node& node, const std::string& source, Mis
   std::vector<Row> rows;
   for (const pugi::xml_node& child : node.children()) {
     if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
-      if (std::string(child.value()).find_first_not_of(" \t\r\n") != std::string::npos) {
-        throw InputError(vehicle.where() + ": unexpected text inside (<vehicle> takes <band_speed> elements only)");
+      std::string text = child.value();
+      if (text.find_first_not_of(" \t\r\n") != std::string::npos) {
+        if (text.size() > 40) text = text.substr(0, 40) + "...";
+        throw InputError(vehicle.where() + ": unexpected text \"" + escape_invalid_utf8(text) +
+                         "\" inside (<vehicle> takes <band_speed> elements only)");
       }
       continue;
     }
