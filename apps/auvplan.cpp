@@ -218,7 +218,7 @@ int report_plan(const Planner& planner, const PlanOptions& o, PlanResult& result
   const Mission& mission = planner.mission();
   const std::optional<GuidedPlan> guided = plan_guidance(planner, result);
   write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), guided ? guided->exported : result,
-                 o.exports, o.max_waypoints, guided ? guided->export_options : ExportOptions{});
+                 o.exports, o.max_waypoints, guided ? guided->export_options : mission_export_options(mission));
   if (o.json && guided) {
     std::cout << guided_plan_json(result, *guided, candidates, cpu_seconds);
   } else if (o.json) {
@@ -433,7 +433,8 @@ int run_evaluate(const EvaluateCliOptions& o) {
   const std::optional<GuidanceConfig>& guidance = run.guidance;
   // Times print in the mission's clock (its first scenario's, for <scenarios>).
   const Mission mission = read.scenarios ? scenario_mission(read, 0) : read;
-  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints);
+  write_and_warn(o.output, o.output.empty() ? std::string() : result_xml(result), result, o.exports, o.max_waypoints,
+                 mission_export_options(read));
   if (o.json) {
     std::cout << (guided ? guided_result_json(result, *guided, guided_route(result), *guidance) : result_json(result));
     if (guided && !guided->reached) return exit_code_no_route;

@@ -27,6 +27,7 @@ add_library(auvplan_core STATIC
   scenarios/robust_search.cpp
   scenarios/scenario_executor.cpp
   scenarios/scenario_planner.cpp
+  refine/band_changes.cpp
   refine/rest_of_route.cpp
   refine/route_refiner.cpp
   core/planner.cpp
@@ -38,6 +39,7 @@ add_library(auvplan_core STATIC
   io/geo_frame.cpp
   io/route_export.cpp
   io/slocum_format.cpp
+  io/slocum_mission.cpp
   io/guidance_json.cpp
   io/route_reader.cpp
   io/safe_input.cpp

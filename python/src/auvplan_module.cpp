@@ -138,11 +138,12 @@ struct PyResult {
   std::uint64_t finished_ns = 0;
   std::string document;  // evaluate with guidance: its own JSON document (else result_json's)
   std::optional<GuidedPlan> guided;  // plan of a mission with <guidance>: the exported list (run.hpp)
+  ExportOptions exports;             // the mission's export settings (mission_export_options), as the CLI's
 };
 
 // What the exports write: the guided plan's chosen list, else the route.
 const PlanResult& exported(const PyResult& r) { return r.guided ? r.guided->exported : r.result; }
-ExportOptions export_options(const PyResult& r) { return r.guided ? r.guided->export_options : ExportOptions{}; }
+ExportOptions export_options(const PyResult& r) { return r.guided ? r.guided->export_options : r.exports; }
 
 Mission mission_with_current(const Mission& given, const std::vector<std::string>& current) {
   Mission mission = given;
@@ -199,6 +200,7 @@ PyResult plan(const Mission& given, const std::vector<std::string>& current, con
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       out.cpu_seconds = process_cpu_seconds() - cpu_start;
       out.guided = plan_guidance(planner, run.result);  // after the timings, as the CLI
+      out.exports = mission_export_options(planner.mission());
       out.result = std::move(run.result);
       out.candidates = std::move(run.candidates);
     }
@@ -265,6 +267,7 @@ PyResult evaluate(const Mission& given, const std::vector<std::string>& current,
   request.at = at;
   request.guidance = guidance;
   PyResult out;
+  out.exports = mission_export_options(mission);
   py::gil_scoped_release release;
   EvaluateRun run = run_evaluate(mission, request);
   if (run.guided) out.document = guided_result_json(run.result, *run.guided, guided_route(run.result), *run.guidance);

@@ -6,6 +6,16 @@
 
 namespace auvplan {
 
+ExportOptions mission_export_options(const Mission& mission) {
+  ExportOptions options;
+  if (mission.guidance) {
+    options.mi_surface_interval_s = mission.guidance->surface_interval;
+    options.mi_surface_at_waypoints = mission.guidance->surface_at_waypoints;
+    options.mi_current_correction = mission.guidance->current_correction;
+  }
+  return options;
+}
+
 std::optional<GuidedPlan> plan_guidance(const Planner& planner, const PlanResult& result) {
   const Mission& mission = planner.mission();
   if (result.status != SearchStatus::ok || result.scenarios || !mission.guidance ||
@@ -14,6 +24,7 @@ std::optional<GuidedPlan> plan_guidance(const Planner& planner, const PlanResult
   }
   GuidedPlan g;
   g.config = *mission.guidance;
+  g.export_options = mission_export_options(mission);
   g.route_flight = fly_plan(planner, result, g.config);
   g.flyable = choose_flyable_list(planner, result, g.config);
   EvaluateOptions eo;
