@@ -143,6 +143,38 @@ TEST(FieldMeanderingJet, VelocityIsTheStreamFunctionsDerivatives) {
   }
 }
 
+// With d = 2 the field takes B(t) and W(t) from one sine-cosine pair (the
+// double angle), and sech^2 from one exponential: the same as eqs. (2), (3)
+// and (5) written with cos and tanh, up to rounding.
+TEST(FieldMeanderingJet, SharedTrigonometryIsTheEquations) {
+  const std::uint64_t seed = auvplan::testing::test_seed();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937_64 rng(seed + 2);
+  std::uniform_real_distribution<double> ux(-2.0, 12.0), uy(-5.0, 5.0), ut(0.0, 400.0), uw(0.0, 1.0);
+  for (int set = 0; set < 20; ++set) {
+    MeanderingJetParameters p = set == 0 ? MeanderingJetParameters{} : random_jet_parameters(rng);
+    if (set % 2 == 1) p.d = 2.0;
+    const MeanderingJetField jet(p);
+    for (int i = 0; i < 200; ++i) {
+      const double x = ux(rng);
+      const double y = uy(rng);
+      const double t = ut(rng);
+      const double w = uw(rng);
+      const double B = p.B0 + p.epsilon * std::cos(p.omega * t + p.theta);
+      const double xi = p.k * (x - p.c * t);
+      const double D = std::sqrt(1.0 + std::pow(p.k * B * std::sin(xi), 2));
+      const double eta = (y - B * std::cos(xi)) / D;
+      const double th = std::tanh(eta);
+      const double u_jet = (1.0 - th * th) / D;
+      const double W = p.W0 * std::cos(p.d * p.omega * t);
+      const Vec2 v = jet.band_mean_weighted(x, y, t, w);
+      EXPECT_NEAR(v.x, u_jet + w * W, 1e-13) << "set " << set << " d " << p.d << " t " << t;
+      EXPECT_NEAR(v.x - w * W, jet.jet_velocity(x, y, t).x, 1e-13);
+      EXPECT_EQ(v.y, jet.jet_velocity(x, y, t).y);
+    }
+  }
+}
+
 TEST(FieldMeanderingJet, SurfaceLayerIsEquationsFourToSix) {
   const std::uint64_t seed = auvplan::testing::test_seed();
   SCOPED_TRACE("seed " + std::to_string(seed));
@@ -161,7 +193,8 @@ TEST(FieldMeanderingJet, SurfaceLayerIsEquationsFourToSix) {
       EXPECT_NEAR(jet.meander_amplitude(t), p.B0 + p.epsilon * std::cos(p.omega * t + p.theta), 1e-15);
       const Vec2 base = jet.jet_velocity(x, y, t);
       const Vec2 v = jet.velocity(x, y, z, t);
-      EXPECT_NEAR(v.x, base.x + W * std::max(1.0 - z / p.z_surface, 0.0), 1e-15);
+      // 1e-14: with d = 2 the field takes W(t) from the double angle of omega t + theta (rounding only).
+      EXPECT_NEAR(v.x, base.x + W * std::max(1.0 - z / p.z_surface, 0.0), 1e-14);
       EXPECT_EQ(v.y, base.y);
     }
     // At the surface the full wind amplitude adds to u; at z_surface none of it.

@@ -47,19 +47,7 @@ class MeanderingJetField final : public CurrentField {
   /// Depth-independent jet velocity, u = -dphi/dy, v = dphi/dx, eq. (3), with the
   /// stream function's derivatives taken analytically.
   [[nodiscard]] Vec2 jet_velocity(double x, double y, double t) const noexcept {
-    const double B = meander_amplitude(t);
-    const double xi = p_.k * (x - p_.c * t);
-    const double s = std::sin(xi);
-    const double cs = std::cos(xi);
-    const double kBs = p_.k * B * s;
-    const double D2 = 1.0 + kBs * kBs;
-    const double D = std::sqrt(D2);
-    const double eta = (y - B * cs) / D;
-    const double th = std::tanh(eta);
-    const double sech2 = 1.0 - th * th;
-    // d(eta)/dx = k B sin(xi) / D - eta * k^3 B^2 sin(xi) cos(xi) / D^2
-    const double deta_dx = p_.k * B * s / D - eta * p_.k * kBs * (p_.k * B * cs) / D2;
-    return {sech2 / D, -sech2 * deta_dx};
+    return jet_velocity_with_amplitude(x, y, t, meander_amplitude(t));
   }
 
   /// W(t) of eq. (5).
@@ -71,16 +59,35 @@ class MeanderingJetField final : public CurrentField {
     return p_.B0 + p_.epsilon * std::cos(p_.omega * t + p_.theta);
   }
 
-  Vec2 velocity(double x, double y, double z, double t) const override {
-    Vec2 v = jet_velocity(x, y, t);
-    v.x += wind_amplitude(t) * std::max(1.0 - z / p_.z_surface, 0.0);
+  /// The band mean for a band of surface-layer weight `weight`
+  /// (surface_layer_band_weight): the traversal's hot path. B(t) and W(t)
+  /// share one sincos when d = 2 (cos(2 omega t) from the double angle of
+  /// omega t + theta); equal to band_mean up to rounding.
+  [[nodiscard]] Vec2 band_mean_weighted(double x, double y, double t, double weight) const noexcept {
+    double B = 0.0;
+    double W = 0.0;
+    if (double_frequency_wind_) {
+      const double phi = p_.omega * t + p_.theta;
+      const double s = std::sin(phi);
+      const double c = std::cos(phi);
+      B = p_.B0 + p_.epsilon * c;
+      // cos(2 omega t) = cos(2 phi) cos(2 theta) + sin(2 phi) sin(2 theta)
+      W = p_.W0 * ((c - s) * (c + s) * cos_2theta_ + 2.0 * s * c * sin_2theta_);
+    } else {
+      B = meander_amplitude(t);
+      W = weight != 0.0 ? wind_amplitude(t) : 0.0;
+    }
+    Vec2 v = jet_velocity_with_amplitude(x, y, t, B);
+    v.x += W * weight;
     return v;
   }
 
+  Vec2 velocity(double x, double y, double z, double t) const override {
+    return band_mean_weighted(x, y, t, std::max(1.0 - z / p_.z_surface, 0.0));
+  }
+
   Vec2 band_mean(double x, double y, double z_top, double z_bottom, double t) const override {
-    Vec2 v = jet_velocity(x, y, t);
-    v.x += wind_amplitude(t) * surface_layer_band_weight(z_top, z_bottom, p_.z_surface);
-    return v;
+    return band_mean_weighted(x, y, t, surface_layer_band_weight(z_top, z_bottom, p_.z_surface));
   }
 
   double speed_bound(const Region& region) const override {
@@ -106,7 +113,28 @@ class MeanderingJetField final : public CurrentField {
   [[nodiscard]] const MeanderingJetParameters& parameters() const noexcept { return p_; }
 
  private:
+  // The jet of eq. (3) for a given meander amplitude B = B(t).
+  [[nodiscard]] Vec2 jet_velocity_with_amplitude(double x, double y, double t, double B) const noexcept {
+    const double xi = p_.k * (x - p_.c * t);
+    const double s = std::sin(xi);
+    const double cs = std::cos(xi);
+    const double kBs = p_.k * B * s;
+    const double D2 = 1.0 + kBs * kBs;
+    const double D = std::sqrt(D2);
+    const double eta = (y - B * cs) / D;
+    // sech^2(eta) = 4 q / (1 + q)^2 with q = exp(-2 |eta|): one exp, and no
+    // cancellation in 1 - tanh^2 far from the jet's axis.
+    const double q = std::exp(-2.0 * std::abs(eta));
+    const double sech2 = 4.0 * q / ((1.0 + q) * (1.0 + q));
+    // d(eta)/dx = k B sin(xi) / D - eta * k^3 B^2 sin(xi) cos(xi) / D^2
+    const double deta_dx = p_.k * B * s / D - eta * p_.k * kBs * (p_.k * B * cs) / D2;
+    return {sech2 / D, -sech2 * deta_dx};
+  }
+
   MeanderingJetParameters p_;
+  bool double_frequency_wind_ = p_.d == 2.0;
+  double cos_2theta_ = std::cos(2.0 * p_.theta);
+  double sin_2theta_ = std::sin(2.0 * p_.theta);
 };
 
 /// Spatially uniform current: u(t) = u + amplitude_u cos(omega t), v constant.

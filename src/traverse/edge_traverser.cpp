@@ -110,6 +110,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   const double tolerance = settings.tolerance;
   const double h_max = std::min(settings.max_step, length);
   const double h_min = 1e-7 * length;
+  const double tolerance_root = std::pow(tolerance, 0.2);
 
   EdgeEnvironment environment;
   if (base.land_sampling_step() > 0.0) environment = sample_environment(base, a, b);
@@ -164,6 +165,8 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       Vec2 c;
       if constexpr (std::is_same_v<Field, field::NetcdfField>) {
         c = table != nullptr ? field.band_mean_tabulated(x, y, t, table) : field.band_mean(x, y, top, bottom, t);
+      } else if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
+        c = field.band_mean_weighted(x, y, t, signature.first);  // the band's surface-layer weight
       } else {
         c = field.band_mean(x, y, top, bottom, t);
       }
@@ -182,7 +185,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       const double d = 1e-4 * length;
       const double kd = pace(d, t0 + d * k1);
       const double rate = kd != 0.0 ? std::abs(kd - k1) / (d * k1) : 1.0 / d;
-      if (rate > 0.0) h = std::clamp(0.8 * std::pow(tolerance, 0.2) / rate, h_min, h_max);
+      if (rate > 0.0) h = std::clamp(0.8 * tolerance_root / rate, h_min, h_max);
     }
     std::uint64_t attempts = 0;
     while (feasible && s < length) {
