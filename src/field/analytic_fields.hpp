@@ -120,15 +120,16 @@ class MeanderingJetField final : public CurrentField {
     const double cs = std::cos(xi);
     const double kBs = p_.k * B * s;
     const double D2 = 1.0 + kBs * kBs;
-    const double D = std::sqrt(D2);
-    const double eta = (y - B * cs) / D;
+    const double inv_D = 1.0 / std::sqrt(D2);
+    const double eta = (y - B * cs) * inv_D;
     // sech^2(eta) = 4 q / (1 + q)^2 with q = exp(-2 |eta|): one exp, and no
     // cancellation in 1 - tanh^2 far from the jet's axis.
     const double q = std::exp(-2.0 * std::abs(eta));
-    const double sech2 = 4.0 * q / ((1.0 + q) * (1.0 + q));
+    const double one_q = 1.0 + q;
+    const double sech2 = 4.0 * q / (one_q * one_q);
     // d(eta)/dx = k B sin(xi) / D - eta * k^3 B^2 sin(xi) cos(xi) / D^2
-    const double deta_dx = p_.k * B * s / D - eta * p_.k * kBs * (p_.k * B * cs) / D2;
-    return {sech2 / D, -sech2 * deta_dx};
+    const double deta_dx = kBs * inv_D - eta * p_.k * kBs * (p_.k * B * cs) * (inv_D * inv_D);
+    return {sech2 * inv_D, -sech2 * deta_dx};
   }
 
   MeanderingJetParameters p_;
