@@ -62,6 +62,10 @@ def main():
             cmd = [args.binary, "plan", str(mission), "--json", "-q", "--refine", "off",
                    "--executor", "threads", "--workers", str(args.workers)]
             p = subprocess.run(cmd, capture_output=True, text=True)
+            if p.returncode == 2 and rows:
+                # Bad input: the mission reader's search-effort guard refuses the grid. Keep what was measured.
+                print(f"stopped: {spacing:g} m refused as input: {p.stderr.strip()[-300:]}", flush=True)
+                break
             if p.returncode != 0:
                 sys.exit(f"failed ({p.returncode}): {' '.join(cmd)}\n{p.stderr[-2000:]}")
             j = json.loads(p.stdout)
