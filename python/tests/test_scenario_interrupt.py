@@ -1,5 +1,6 @@
 """A plan over <scenarios> can be stopped partway: its robust search reports progress,
 and a progress callable raising, or Ctrl-C, stops it with nothing written."""
+import json
 import subprocess
 import sys
 import textwrap
@@ -7,7 +8,7 @@ import textwrap
 import pytest
 
 import auvplan
-from conftest import mission_variant
+from conftest import mission_variant, run_cli, without_timings
 
 
 @pytest.fixture(scope="module")
@@ -75,3 +76,13 @@ def test_ctrl_c_stops_a_scenario_plan(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip() == "interrupted", proc.stdout
     assert not out.exists()
+
+
+def test_scenario_plan_replans_from_a_point_as_the_cli(robust):
+    # from_ and at on a mission with <scenarios>: the CLI's --from/--at document.
+    args = dict(from_="1.5,0.5", at="0.5")
+    doc = auvplan.plan(robust, refine=False, **args).to_dict()
+    cli = run_cli("plan", robust, "--refine", "off", "--from", "1.5,0.5", "--at", "0.5", "--json", "-q")
+    assert without_timings(doc) == without_timings(json.loads(cli.stdout))
+    assert doc["legs"][0]["from"] == [1.5, 0.5]
+    assert doc["depart_time"] == 0.5
