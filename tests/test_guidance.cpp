@@ -491,6 +491,25 @@ TEST(GuidanceMission, EvaluateReportsTheGuidedFlight) {
   EXPECT_FALSE(nlohmann::json::parse(off.out).contains("guidance"));
 }
 
+// Regression: evaluate's goto export wrote the default radius (100 m) even
+// when the mission's <guidance> gives another; plan's export already used it.
+TEST(GuidanceMission, EvaluateExportsTheModelsRadius) {
+  const auvplan::testing::TempDir dir;
+  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
+  const std::string data = R"(path="data/)";
+  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
+  xml.replace(xml.find("</mission>"), 10, R"(<guidance waypoint_radius="250"/></mission>)");
+  const std::string mission = dir.file("lofoten.xml");
+  {
+    std::ofstream out(mission);
+    out << xml;
+  }
+  const auto r = auvplan::testing::run_cli({"evaluate", mission, "--straight", "--export", "goto:" + dir.folder()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string goto_file = auvplan::testing::read_text(dir.file("goto_l10.ma"));
+  EXPECT_NE(goto_file.find("list_when_wpt_dist(m) 250"), std::string::npos) << goto_file;
+}
+
 TEST(GuidanceMission, PlanChoosesAFlyableList) {
   Mission m = parse_mission(metric_mission("<guidance/>"), "m");
   const Planner planner(m);

@@ -93,8 +93,8 @@ struct GuidedPlan {
   PlanResult exported;          // the flyable list flown by the ideal vehicle: what the exports write
   ExportOptions export_options; // list_when_wpt_dist_m, guided_model, guided_arrivals (max_waypoints is the caller's)
 };
-/// The exports' settings from a mission's <guidance> (the .mi missions surface
-/// as the guidance model does); the defaults without one.
+/// The exports' settings from a mission's <guidance> (the goto radius is the
+/// model's, the .mi missions surface as it does); the defaults without one.
 [[nodiscard]] ExportOptions mission_export_options(const Mission& mission);
 /// nullopt without a route, for results over scenarios, without <guidance> or
 /// with the ideal model (the exports then write the planned route).

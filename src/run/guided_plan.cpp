@@ -12,6 +12,7 @@ ExportOptions mission_export_options(const Mission& mission) {
     options.mi_surface_interval_s = mission.guidance->surface_interval;
     options.mi_surface_at_waypoints = mission.guidance->surface_at_waypoints;
     options.mi_current_correction = mission.guidance->current_correction;
+    options.list_when_wpt_dist_m = mission.guidance->waypoint_radius;  // the goto files reach as the model does
   }
   return options;
 }
