@@ -364,6 +364,23 @@ TEST(Guidance, RejectsMalformedInput) {
 
 // ------------------------------------------------------------ <guidance> and the CLI
 
+// The Lofoten example, its forecast path absolute, with `extra` before </mission>.
+std::string lofoten_mission(const std::string& extra) {
+  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
+  const std::string data = R"(path="data/)";
+  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
+  if (!extra.empty()) xml.replace(xml.find("</mission>"), 10, extra + "</mission>");
+  return xml;
+}
+
+// lofoten_mission(extra) written to DIR/lofoten.xml; its path.
+std::string write_lofoten_mission(const auvplan::testing::TempDir& dir, const std::string& extra) {
+  const std::string path = dir.file("lofoten.xml");
+  std::ofstream out(path);
+  out << lofoten_mission(extra);
+  return path;
+}
+
 std::string metric_mission(const std::string& guidance) {
   return R"(<mission name="metric">
   <region xmin="0" xmax="30000" ymin="-6000" ymax="6000"/>
@@ -495,15 +512,7 @@ TEST(GuidanceMission, EvaluateReportsTheGuidedFlight) {
 // when the mission's <guidance> gives another; plan's export already used it.
 TEST(GuidanceMission, EvaluateExportsTheModelsRadius) {
   const auvplan::testing::TempDir dir;
-  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
-  const std::string data = R"(path="data/)";
-  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
-  xml.replace(xml.find("</mission>"), 10, R"(<guidance waypoint_radius="250"/></mission>)");
-  const std::string mission = dir.file("lofoten.xml");
-  {
-    std::ofstream out(mission);
-    out << xml;
-  }
+  const std::string mission = write_lofoten_mission(dir, R"(<guidance waypoint_radius="250"/>)");
   const auto r = auvplan::testing::run_cli({"evaluate", mission, "--straight", "--export", "goto:" + dir.folder()});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string goto_file = auvplan::testing::read_text(dir.file("goto_l10.ma"));
@@ -531,15 +540,7 @@ TEST(GuidanceMission, LofotenExportIsTheFlyableListWithTheModelsRadius) {
   // The Lofoten example with <guidance waypoint_radius="150">: the goto export
   // writes the chosen list, list_when_wpt_dist 150 and each guided arrival.
   const auvplan::testing::TempDir dir;
-  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
-  const std::string data = R"(path="data/)";
-  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
-  xml.replace(xml.find("</mission>"), 10, R"(<guidance waypoint_radius="150"/></mission>)");
-  const std::string mission = dir.file("lofoten.xml");
-  {
-    std::ofstream out(mission);
-    out << xml;
-  }
+  const std::string mission = write_lofoten_mission(dir, R"(<guidance waypoint_radius="150"/>)");
   const auto r = auvplan::testing::run_cli(
       {"plan", mission, "--quiet", "--json", "--max-waypoints", "40", "--export", "goto:" + dir.folder()});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -715,13 +716,10 @@ TEST(GuidanceMission, BandChangeCostIsChargedOnTheLofotenForecast) {
   // forecast: without a cost each leg takes its best band; with one, a leg
   // after a change departs exactly the cost after the arrival before it, and
   // the total is between the free choice and the free choice charged.
-  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
-  const std::string data = R"(path="data/)";
-  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
+  const std::string xml = lofoten_mission("");
   const double cost = 1800.0;
-  std::string charged = xml;
-  charged.replace(charged.find("</mission>"), 10,
-                  R"(<guidance model="ideal" band_change_cost=")" + std::to_string(cost) + R"("/></mission>)");
+  const std::string charged =
+      lofoten_mission(R"(<guidance model="ideal" band_change_cost=")" + std::to_string(cost) + R"("/>)");
   const Planner free_planner(parse_mission(xml, "lofoten.xml"));
   const Planner charged_planner(parse_mission(charged, "lofoten.xml"));
   const Vec2 a = free_planner.mission().start;
@@ -763,16 +761,10 @@ TEST(GuidanceMission, MissionExportSurfacesAsTheGuidanceSays) {
   // evaluate --export mission: the .mi files take the mission's surface
   // interval, waypoint surfacings and current correction.
   const auvplan::testing::TempDir dir;
-  std::string xml = auvplan::testing::read_text(auvplan::testing::source_path("examples/lofoten-roms.xml"));
-  const std::string data = R"(path="data/)";
-  xml.replace(xml.find(data), data.size(), std::string(R"(path=")") + AUVPLAN_DATA_DIR + "/");
-  xml.replace(xml.find("</mission>"), 10,
-              R"(<guidance surface_interval="7200" surface_at_waypoints="false" current_correction="false"/></mission>)");
-  const std::string mission = dir.file("lofoten.xml");
+  const std::string mission = write_lofoten_mission(
+      dir, R"(<guidance surface_interval="7200" surface_at_waypoints="false" current_correction="false"/>)");
   const std::string line = dir.file("line.csv");
   {
-    std::ofstream out(mission);
-    out << xml;
     std::ofstream csv(line);
     csv << "lon,lat\n13.45,66.95\n13.3,67.05\n13.0,67.2\n";
   }
