@@ -19,13 +19,18 @@ def list_samples(result: Result, wind: Wind, snapshots: int, snapshot_band: str)
     times = snapshot_times(result, snapshots)
     wanted = [(FIG5_FILE, [head, tail], "0:0"), (FIG6_SURFACE_FILE, times, "0:0")]
     if snapshot_band == "leg":
-        bands: dict[tuple[float, float], list[float]] = {}
-        for t in times:
-            bands.setdefault(leg_at(result, t).band, []).append(t)
-        for band, ts in bands.items():
-            if band != (0.0, 0.0):
-                wanted.append((band_file(band), ts, band_arg(band)))
+        for band, ts in leg_bands_at(result, times).items():
+            wanted.append((band_file(band), ts, band_arg(band)))
     return wanted
+
+
+def leg_bands_at(result: Result, times: list[float]) -> dict[tuple[float, float], list[float]]:
+    """The depth band of the leg flown at each time, below the surface: {band: [times]}."""
+    bands: dict[tuple[float, float], list[float]] = {}
+    for t in times:
+        bands.setdefault(leg_at(result, t).band, []).append(t)
+    bands.pop((0.0, 0.0), None)
+    return bands
 
 
 def pick_snapshot_sample(samples: list[Sample], band: tuple[float, float], t: float, prefer: str) -> Sample:
@@ -68,12 +73,8 @@ def geo_list_samples(result: Result, snapshots: int, snapshot_band: str, straigh
     times = snapshot_times(result, snapshots)
     wanted = [(SNAP_SURFACE_FILE, times, "0:0", nx, ny)]
     if snapshot_band == "leg":
-        bands: dict[tuple[float, float], list[float]] = {}
-        for t in times:
-            bands.setdefault(leg_at(result, t).band, []).append(t)
-        for band, ts in bands.items():
-            if band != (0.0, 0.0):
-                wanted.append((band_file(band).replace("fig6_", "snapshots_"), ts, band_arg(band), nx, ny))
+        for band, ts in leg_bands_at(result, times).items():
+            wanted.append((band_file(band).replace("fig6_", "snapshots_"), ts, band_arg(band), nx, ny))
     if straight is not None:
         wanted.append((STRAIGHT_FILE, [straight_background_time(result)], band_arg(main_band(result)), nx, ny))
     return wanted
