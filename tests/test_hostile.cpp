@@ -464,7 +464,7 @@ TEST(Hostile, RunawayParametersAreRefused) {
   expect_rejected(mission_with("spacing=\"0.8\"", "spacing=\"0.004\""), "more than 4e6 grid vertices");
   expect_rejected(replaced(mission_with("n_dive_to_levels=\"6\"", "n_dive_to_levels=\"1000\""),
                            "spacing=\"0.8\"", "spacing=\"0.01\""),
-                  "more than the limit of 1e9");
+                  "more than the limit of 4e9");
   // The shipped examples stay well inside every limit.
   for (const char* example : {"examples/paper-meandering-jet.xml", "examples/lofoten-roms.xml",
                               "examples/arctic-zlevels.xml"}) {

@@ -29,7 +29,7 @@ constexpr double max_cartesian_coordinate = 1e9;  // length units
 constexpr double max_vehicle_speed = 1e6;         // length units per time unit
 constexpr double min_step_fraction = 1e-3;        // of the grid spacing
 constexpr double min_tolerance = 1e-12;
-constexpr double max_search_effort = 1e9;         // (edge, profile) travel times
+constexpr double max_search_effort = 4e9;         // (edge, profile) travel times: 4e6 vertices, 48 neighbours, 20 profiles
 
 pugi::xml_node required_child(const pugi::xml_node& parent, const char* name, const std::string& source) {
   const pugi::xml_node child = parent.child(name);
@@ -402,7 +402,7 @@ void check_search_effort(const Mission& m, const XmlElementReader& grid) {
   if (effort > max_search_effort) {
     char text[160];
     std::snprintf(text, sizeof text,
-                  "the search could cost %.3g (edge, profile) travel times, more than the limit of 1e9: "
+                  "the search could cost %.3g (edge, profile) travel times, more than the limit of 4e9: "
                   "coarsen the grid or use fewer dive-profile levels", effort);
     grid.fail("spacing", text);
   }
