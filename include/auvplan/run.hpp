@@ -63,16 +63,12 @@ struct PlanRun {
                                      const std::string& depart_window, SearchProgress* progress = nullptr);
 
 /// A mission with <scenarios>: the robust route, or the best of a departure
-/// window (departures compete on the objective minus the departure).
-/// `depart_time` overrides the mission's start time (time units). `progress`
-/// (may be null) is called during each robust search (on_progress counts
-/// labels) and before each departure of a window (on_search); an exception it
-/// throws, such as Cancelled, stops the plan.
-[[nodiscard]] PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
-                                         std::optional<double> depart_time, const std::string& depart_window,
-                                         std::size_t max_labels_per_node, SearchProgress* progress = nullptr);
-/// The same from a request (its start, departure, label cap and extra
-/// refinement routes: replanning); its executor is made from `config`.
+/// window (departures compete on the objective minus the departure), from a
+/// request (its start, departure in time units, label cap and extra refinement
+/// routes: replanning); its executor is made from `config`. The request's
+/// `progress` (may be null) is called during each robust search (on_progress
+/// counts labels) and before each departure of a window (on_search); an
+/// exception it throws, such as Cancelled, stops the plan.
 [[nodiscard]] PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
                                          const ScenarioRequest& base, const std::string& depart_window);
 

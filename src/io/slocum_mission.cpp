@@ -101,6 +101,9 @@ std::vector<OutputFile> mission_files(const PlanResult& result, const std::strin
   plan << "\nor send and run each mission at the surfacing that ends the one before.\n\n";
   plan << "  mission    goto file    waypoints  yo file    climb-dive (m)  depart (UTC)          arrive (UTC)"
           "          then\n";
+  // Every surface behaviour waits the same for its GPS fix and the pilot.
+  const std::string surface_waits = arg("gps_wait_time(sec)", "300", "wait this long for a GPS fix") +
+                                    arg("keystroke_wait_time(sec)", "300", "wait this long for the pilot");
   for (int k = 0; k < count; ++k) {
     const Part& p = parts[static_cast<std::size_t>(k)];
     const GotoWaypoint& first = wps[p.lo];
@@ -149,23 +152,20 @@ std::vector<OutputFile> mission_files(const PlanResult& result, const std::strin
     s << "behavior: surface\n";
     s << arg("start_when(enum)", "3", "3: BAW_HEADING_IDLE: the goto_list's last waypoint is reached");
     s << arg("end_action(enum)", "0", "0: quit: the mission ends at the surface; sequence runs the next");
-    s << arg("gps_wait_time(sec)", "300", "wait this long for a GPS fix");
-    s << arg("keystroke_wait_time(sec)", "300", "wait this long for the pilot");
+    s << surface_waits;
     s << "\n";
     if (options.mi_surface_at_waypoints) {
       s << "behavior: surface\n";
       s << arg("start_when(enum)", "8", "8: BAW_WHEN_HIT_WAYPOINT");
       s << arg("end_action(enum)", "2", "2: resume");
-      s << arg("gps_wait_time(sec)", "300", "wait this long for a GPS fix");
-      s << arg("keystroke_wait_time(sec)", "300", "wait this long for the pilot");
+      s << surface_waits;
       s << "\n";
     }
     s << "behavior: surface\n";
     s << arg("start_when(enum)", "9", "9: every when_secs");
     s << arg("when_secs(sec)", format_number(options.mi_surface_interval_s), "the longest underwater segment");
     s << arg("end_action(enum)", "2", "2: resume");
-    s << arg("gps_wait_time(sec)", "300", "wait this long for a GPS fix");
-    s << arg("keystroke_wait_time(sec)", "300", "wait this long for the pilot");
+    s << surface_waits;
     s << "\n";
     s << "behavior: goto_list\n";
     s << arg("args_from_file(enum)", std::to_string(goto_number), "read " + goto_name);

@@ -119,16 +119,6 @@ PlanRun run_plan_local(const Planner& planner, const PlanRequest& base, const Ex
       });
 }
 
-PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config,
-                           std::optional<double> depart_time, const std::string& depart_window,
-                           std::size_t max_labels_per_node, SearchProgress* progress) {
-  ScenarioRequest request;
-  request.max_labels_per_node = max_labels_per_node;
-  request.depart_time = depart_time;
-  request.progress = progress;
-  return run_plan_scenarios(planner, config, request, depart_window);
-}
-
 PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig& config, const ScenarioRequest& base,
                            const std::string& depart_window) {
   if (config.level != ParallelLevel::expansion) {
