@@ -1746,3 +1746,60 @@ TEST(NetcdfNordic, TabulatedBandMeansEqualBandMeanBitForBit) {
   EXPECT_GT(compared, 1000);
   EXPECT_TRUE(field->column_band_means(10.0, 10.0).empty());  // a point: band_mean's own rule
 }
+
+// The traverser locates a point once for all profiles of an edge, trying the
+// cell of the edge's start first, and keeps the column means of a clipped
+// band: every way must give band_mean's values bit for bit.
+TEST(NetcdfNordic, LocatedPointsGiveBandMeanBitForBit) {
+  const LocalFrame frame(14.0, 67.35);
+  const auto field = auvplan::field::load_netcdf_field(nordic_config(frame));
+  std::mt19937_64 rng(auvplan::testing::test_seed());
+  SCOPED_TRACE("seed " + std::to_string(auvplan::testing::test_seed()));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  using auvplan::field::NetcdfField;
+  int compared = 0;
+  int hinted_elsewhere = 0;
+  for (const auto& [top, bottom] : std::vector<std::pair<double, double>>{{0.0, 200.0}, {13.3, 63.3}, {40.0, 40.0}}) {
+    const std::vector<Vec2> table = field->column_band_means(top, bottom);
+    NetcdfField::ColumnMemo memo;
+    memo.reset();
+    for (int i = 0; i < 3000; ++i) {
+      // An edge start and a point up to 6 km from it (a few cells): the
+      // start's cell is a hint that is right, wrong, or none at all.
+      const double x0 = -80e3 + 160e3 * unit(rng);
+      const double y0 = -60e3 + 120e3 * unit(rng);
+      const double x = x0 + 12e3 * (unit(rng) - 0.5);
+      const double y = y0 + 12e3 * (unit(rng) - 0.5);
+      const double t = 2 * 86400.0 * unit(rng);
+      const std::size_t hint = field->cell_of(x0, y0);
+      if (hint != NetcdfField::no_cell && hint != field->cell_of(x, y)) ++hinted_elsewhere;
+      const NetcdfField::Stencil plain = field->locate_point(x, y);
+      const NetcdfField::Stencil hinted = field->locate_point(x, y, hint);
+      ASSERT_EQ(plain.n, hinted.n);
+      for (int k = 0; k < plain.n; ++k) {
+        EXPECT_EQ(plain.node[k], hinted.node[k]);
+        EXPECT_EQ(plain.weight[k], hinted.weight[k]);
+      }
+      const Vec2 a = field->band_mean(x, y, top, bottom, t);
+      const Vec2 b = field->band_mean(hinted, top, bottom, t);
+      const Vec2 c = field->band_mean(hinted, top, bottom, t, memo);
+      if (std::isnan(a.x)) {
+        EXPECT_EQ(hinted.n, 0);
+        EXPECT_TRUE(std::isnan(b.x) && std::isnan(c.x));
+        continue;
+      }
+      ++compared;
+      EXPECT_EQ(a.x, b.x);
+      EXPECT_EQ(a.y, b.y);
+      EXPECT_EQ(a.x, c.x);
+      EXPECT_EQ(a.y, c.y);
+      if (!table.empty()) {
+        const Vec2 d = field->band_mean_tabulated(hinted, t, table.data());
+        EXPECT_EQ(a.x, d.x);
+        EXPECT_EQ(a.y, d.y);
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(hinted_elsewhere, 100);  // the wrong-hint path was exercised
+}

@@ -163,6 +163,51 @@ std::size_t bytes_of(const std::vector<T>& v) {
 
 // ============================== evaluation ==============================
 
+bool NetcdfField::solve_in_cell(std::size_t c, double x, double y, double& s, double& t) const noexcept {
+  const CellBox& box = cell_box_[c];
+  if (x < box.x_min || x > box.x_max || y < box.y_min || y > box.y_max) return false;
+  const std::size_t ncx = ni_ - 1;
+  const std::size_t ci = c % ncx;
+  const std::size_t cj = c / ncx;
+  const Vec2 p00 = pos_[cj * ni_ + ci];
+  const Vec2 p10 = pos_[cj * ni_ + ci + 1];
+  const Vec2 p01 = pos_[(cj + 1) * ni_ + ci];
+  const Vec2 p11 = pos_[(cj + 1) * ni_ + ci + 1];
+  // Newton on P(s, t) = p00 + s e + t f + s t g = (x, y).
+  const Vec2 e = p10 - p00;
+  const Vec2 f = p01 - p00;
+  const Vec2 g = p11 - p10 - p01 + p00;
+  const Vec2 r0 = Vec2{x, y} - p00;
+  const double size = std::max(box.x_max - box.x_min, box.y_max - box.y_min);
+  const double tol = 1e-12 * size;
+  double ss = 0.5;
+  double tt = 0.5;
+  bool converged = false;
+  for (int it = 0; it < 20; ++it) {
+    const Vec2 res = Vec2{ss * e.x + tt * f.x + ss * tt * g.x, ss * e.y + tt * f.y + ss * tt * g.y} - r0;
+    if (std::abs(res.x) <= tol && std::abs(res.y) <= tol) {
+      converged = true;
+      break;
+    }
+    const Vec2 ds = e + tt * g;  // dP/ds
+    const Vec2 dt = f + ss * g;  // dP/dt
+    const double det = cross(ds, dt);
+    if (!(std::abs(det) > 0.0)) break;
+    const double step_s = cross(res, dt) / det;
+    const double step_t = cross(ds, res) / det;
+    ss -= step_s;
+    tt -= step_t;
+    if (std::abs(step_s) < 1e-15 && std::abs(step_t) < 1e-15) {
+      converged = true;
+      break;
+    }
+    if (std::abs(ss) > 4.0 || std::abs(tt) > 4.0) break;  // far outside: not this cell
+  }
+  s = ss;
+  t = tt;
+  return converged;
+}
+
 bool NetcdfField::locate(double x, double y, std::size_t& cell, double& s, double& t) const noexcept {
   if (lattice_nx_ == 0) return false;
   const double fx = (x - lattice_x0_) * lattice_inv_dx_;
@@ -170,49 +215,12 @@ bool NetcdfField::locate(double x, double y, std::size_t& cell, double& s, doubl
   if (!(fx >= 0.0 && fy >= 0.0 && fx < static_cast<double>(lattice_nx_) && fy < static_cast<double>(lattice_ny_)))
     return false;
   const std::size_t b = static_cast<std::size_t>(fy) * lattice_nx_ + static_cast<std::size_t>(fx);
-  const std::size_t ncx = ni_ - 1;
   for (std::uint32_t k = lattice_start_[b]; k < lattice_start_[b + 1]; ++k) {
     const std::size_t c = lattice_cells_[k];
-    const CellBox& box = cell_box_[c];
-    if (x < box.x_min || x > box.x_max || y < box.y_min || y > box.y_max) continue;
-    const std::size_t ci = c % ncx;
-    const std::size_t cj = c / ncx;
-    const Vec2 p00 = pos_[cj * ni_ + ci];
-    const Vec2 p10 = pos_[cj * ni_ + ci + 1];
-    const Vec2 p01 = pos_[(cj + 1) * ni_ + ci];
-    const Vec2 p11 = pos_[(cj + 1) * ni_ + ci + 1];
-    // Newton on P(s, t) = p00 + s e + t f + s t g = (x, y).
-    const Vec2 e = p10 - p00;
-    const Vec2 f = p01 - p00;
-    const Vec2 g = p11 - p10 - p01 + p00;
-    const Vec2 r0 = Vec2{x, y} - p00;
-    const double size = std::max(box.x_max - box.x_min, box.y_max - box.y_min);
-    const double tol = 1e-12 * size;
-    double ss = 0.5;
-    double tt = 0.5;
-    bool converged = false;
-    for (int it = 0; it < 20; ++it) {
-      const Vec2 res = Vec2{ss * e.x + tt * f.x + ss * tt * g.x, ss * e.y + tt * f.y + ss * tt * g.y} - r0;
-      if (std::abs(res.x) <= tol && std::abs(res.y) <= tol) {
-        converged = true;
-        break;
-      }
-      const Vec2 ds = e + tt * g;  // dP/ds
-      const Vec2 dt = f + ss * g;  // dP/dt
-      const double det = cross(ds, dt);
-      if (!(std::abs(det) > 0.0)) break;
-      const double step_s = cross(res, dt) / det;
-      const double step_t = cross(ds, res) / det;
-      ss -= step_s;
-      tt -= step_t;
-      if (std::abs(step_s) < 1e-15 && std::abs(step_t) < 1e-15) {
-        converged = true;
-        break;
-      }
-      if (std::abs(ss) > 4.0 || std::abs(tt) > 4.0) break;  // far outside: not this cell
-    }
+    double ss = 0.0;
+    double tt = 0.0;
     constexpr double edge = 1e-9;
-    if (converged && ss >= -edge && ss <= 1.0 + edge && tt >= -edge && tt <= 1.0 + edge) {
+    if (solve_in_cell(c, x, y, ss, tt) && ss >= -edge && ss <= 1.0 + edge && tt >= -edge && tt <= 1.0 + edge) {
       cell = c;
       s = std::clamp(ss, 0.0, 1.0);
       t = std::clamp(tt, 0.0, 1.0);
@@ -222,11 +230,49 @@ bool NetcdfField::locate(double x, double y, std::size_t& cell, double& s, doubl
   return false;
 }
 
+std::size_t NetcdfField::cell_of(double x, double y) const noexcept {
+  std::size_t c = 0;
+  double s = 0.0;
+  double t = 0.0;
+  return locate(x, y, c, s, t) ? c : no_cell;
+}
+
+bool NetcdfField::locate_near(double x, double y, std::size_t hint, std::size_t& cell, double& s,
+                              double& t) const noexcept {
+  // Well inside the hinted cell, no other cell can take the point (cells of a
+  // grid do not overlap; the lattice accepts 1e-9 outside a cell), so the
+  // answer is the lattice's: the same cell, the same Newton iterates.
+  constexpr double inside = 1e-6;
+  double ss = 0.0;
+  double tt = 0.0;
+  if (hint != no_cell && solve_in_cell(hint, x, y, ss, tt) && ss >= inside && ss <= 1.0 - inside &&
+      tt >= inside && tt <= 1.0 - inside) {
+    cell = hint;
+    s = ss;
+    t = tt;
+    return true;
+  }
+  return locate(x, y, cell, s, t);
+}
+
 bool NetcdfField::stencil(double x, double y, Stencil& out) const noexcept {
   std::size_t c = 0;
   double s = 0.0;
   double t = 0.0;
   if (!locate(x, y, c, s, t)) return false;
+  return stencil_in_cell(c, s, t, out);
+}
+
+NetcdfField::Stencil NetcdfField::locate_point(double x, double y, std::size_t hint) const noexcept {
+  Stencil st;
+  std::size_t c = 0;
+  double s = 0.0;
+  double t = 0.0;
+  if (!locate_near(x, y, hint, c, s, t) || !stencil_in_cell(c, s, t, st)) st.n = 0;
+  return st;
+}
+
+bool NetcdfField::stencil_in_cell(std::size_t c, double s, double t, Stencil& out) const noexcept {
   const std::size_t ncx = ni_ - 1;
   const std::size_t ci = c % ncx;
   const std::size_t cj = c / ncx;
@@ -304,13 +350,19 @@ Vec2 NetcdfField::column_mean(std::size_t column, double z_top, double z_bottom)
 
 template <class ColumnValue>
 Vec2 NetcdfField::interpolate(double x, double y, double t, ColumnValue&& column_value_at) const noexcept {
-  constexpr Vec2 none{nan, nan};
   Stencil st;
+  if (!stencil(x, y, st)) return Vec2{nan, nan};
+  return interpolate_at(st, t, column_value_at);
+}
+
+template <class ColumnValue>
+Vec2 NetcdfField::interpolate_at(const Stencil& st, double t, ColumnValue&& column_value_at) const noexcept {
+  constexpr Vec2 none{nan, nan};
   std::size_t r0 = 0;
   std::size_t r1 = 0;
   double w0 = 0.0;
   double w1 = 0.0;
-  if (!time_weights(t, r0, w0, r1, w1) || !stencil(x, y, st)) return none;
+  if (st.n == 0 || !time_weights(t, r0, w0, r1, w1)) return none;
   const std::size_t nodes = ni_ * nj_;
   Vec2 acc{0.0, 0.0};
   for (int rec = 0; rec < 2; ++rec) {
@@ -337,6 +389,41 @@ Vec2 NetcdfField::evaluate(double x, double y, double z_top, double z_bottom, do
   return interpolate(x, y, t, [&](std::size_t column) {
     return point ? column_value(column, z_top) : column_mean(column, z_top, z_bottom);
   });
+}
+
+Vec2 NetcdfField::band_mean(const Stencil& where, double z_top, double z_bottom, double t) const noexcept {
+  // evaluate() at a located point.
+  bool point = false;
+  if (z_bottom < z_top) std::swap(z_top, z_bottom);
+  if (!(z_bottom - z_top > 1e-6)) {
+    point = true;
+    z_top = 0.5 * (z_top + z_bottom);
+  }
+  if (std::isnan(z_top) || std::isnan(z_bottom)) return Vec2{nan, nan};
+  return interpolate_at(where, t, [&](std::size_t column) {
+    return point ? column_value(column, z_top) : column_mean(column, z_top, z_bottom);
+  });
+}
+
+Vec2 NetcdfField::band_mean(const Stencil& where, double z_top, double z_bottom, double t,
+                            ColumnMemo& memo) const noexcept {
+  if (z_bottom < z_top) std::swap(z_top, z_bottom);
+  if (!(z_bottom - z_top > 1e-6) || std::isnan(z_top) || std::isnan(z_bottom)) {
+    return band_mean(where, z_top, z_bottom, t);
+  }
+  return interpolate_at(where, t, [&](std::size_t column) {
+    const std::size_t slot =
+        static_cast<std::size_t>((static_cast<std::uint64_t>(column) * 0x9E3779B97F4A7C15ull) >> (64 - ColumnMemo::bits));
+    if (memo.column[slot] != column) {
+      memo.column[slot] = column;
+      memo.mean[slot] = column_mean(column, z_top, z_bottom);
+    }
+    return memo.mean[slot];
+  });
+}
+
+Vec2 NetcdfField::band_mean_tabulated(const Stencil& where, double t, const Vec2* table) const noexcept {
+  return interpolate_at(where, t, [table](std::size_t column) { return table[column]; });
 }
 
 std::vector<Vec2> NetcdfField::column_band_means(double z_top, double z_bottom) const {

@@ -153,6 +153,47 @@ class NetcdfField final : public CurrentField {
   /// Entries of a column_band_means table.
   [[nodiscard]] std::size_t column_count() const noexcept { return nrec_ * ni_ * nj_; }
 
+  /// A frame point located in its cell: the wet nodes and their renormalised
+  /// bilinear weights (n = 0: no water there). What every evaluation at the
+  /// point computes first, independent of time and band, so a caller that
+  /// evaluates the same point many times (the profiles of an edge) locates it once.
+  struct Stencil {
+    std::size_t node[4];
+    double weight[4];
+    int n;
+  };
+  [[nodiscard]] Stencil locate_point(double x, double y) const noexcept {
+    Stencil st;
+    if (!stencil(x, y, st)) st.n = 0;
+    return st;
+  }
+  static constexpr std::size_t no_cell = static_cast<std::size_t>(-1);
+  /// The cell containing (x, y) (no_cell: none), a hint for locate_point.
+  [[nodiscard]] std::size_t cell_of(double x, double y) const noexcept;
+  /// locate_point(x, y), trying `hint` first: the same result (the hint is
+  /// taken only well inside it), cheaper when the point is in that cell.
+  [[nodiscard]] Stencil locate_point(double x, double y, std::size_t hint) const noexcept;
+  /// band_mean_tabulated and band_mean at a located point (bit-identical to
+  /// the calls with the point's coordinates).
+  [[nodiscard]] Vec2 band_mean_tabulated(const Stencil& where, double t, const Vec2* table) const noexcept;
+  [[nodiscard]] Vec2 band_mean(const Stencil& where, double z_top, double z_bottom, double t) const noexcept;
+  /// The columns' band means of one band, remembered by the caller across
+  /// calls (a band the bottom clips on one edge meets the same few columns
+  /// at every step). Empty slots hold column SIZE_MAX; reset() for another band.
+  struct ColumnMemo {
+    static constexpr int bits = 5;
+    static constexpr std::size_t slots = std::size_t{1} << bits;
+    std::size_t column[slots];
+    Vec2 mean[slots];
+    void reset() noexcept {
+      for (std::size_t& c : column) c = static_cast<std::size_t>(-1);
+    }
+  };
+  /// band_mean(where, z_top, z_bottom, t) with the column means kept in
+  /// `memo` (bit-identical: column_mean is a pure function of column and band).
+  [[nodiscard]] Vec2 band_mean(const Stencil& where, double z_top, double z_bottom, double t,
+                               ColumnMemo& memo) const noexcept;
+
   /// Test and diagnostic hook: the stored profile of the node at file indices
   /// (i_file, j_file) for loaded record `record` (0-based among the loaded).
   struct NodeProfile {
@@ -180,14 +221,13 @@ class NetcdfField final : public CurrentField {
   struct CellBox {
     double x_min, x_max, y_min, y_max;
   };
-  struct Stencil {
-    std::size_t node[4];
-    double weight[4];
-    int n;
-  };
-
+  /// Newton for (x, y) in cell c's bilinear map (false: outside its box or no convergence).
+  [[nodiscard]] bool solve_in_cell(std::size_t c, double x, double y, double& s, double& t) const noexcept;
   [[nodiscard]] bool locate(double x, double y, std::size_t& cell, double& s, double& t) const noexcept;
+  [[nodiscard]] bool locate_near(double x, double y, std::size_t hint, std::size_t& cell, double& s,
+                                 double& t) const noexcept;
   [[nodiscard]] bool stencil(double x, double y, Stencil& out) const noexcept;
+  [[nodiscard]] bool stencil_in_cell(std::size_t c, double s, double t, Stencil& out) const noexcept;
   [[nodiscard]] bool time_weights(double t, std::size_t& r0, double& w0, std::size_t& r1, double& w1) const noexcept;
   [[nodiscard]] Vec2 column_mean(std::size_t column, double z_top, double z_bottom) const noexcept;
   [[nodiscard]] Vec2 column_value(std::size_t column, double z) const noexcept;
@@ -195,6 +235,8 @@ class NetcdfField final : public CurrentField {
   /// The stencil's and the two records' weighted sum of a value per column.
   template <class ColumnValue>
   [[nodiscard]] Vec2 interpolate(double x, double y, double t, ColumnValue&& column_value_at) const noexcept;
+  template <class ColumnValue>
+  [[nodiscard]] Vec2 interpolate_at(const Stencil& st, double t, ColumnValue&& column_value_at) const noexcept;
 
   // Loaded box: ni_ x nj_ nodes, node index j * ni_ + i.
   std::size_t ni_ = 0, nj_ = 0, nlev_ = 0, nrec_ = 0;

@@ -1,4 +1,7 @@
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <type_traits>
@@ -92,6 +95,37 @@ BandSignature band_signature(const Field& field, double top, double bottom) noex
   }
 }
 
+// The points of one edge located once for all its profiles (netcdf): profiles
+// whose steps coincide (often every step is the largest one) evaluate at the
+// same arc lengths, and a point's cell and weights do not depend on the time
+// or the band. Keyed by the arc length itself, so a hit is the same point to
+// the bit and the band means are those of locating it again.
+class LocationCache {
+ public:
+  LocationCache() noexcept {
+    for (double& k : key_) k = std::numeric_limits<double>::quiet_NaN();
+  }
+  template <class Locate>
+  const field::NetcdfField::Stencil& at(double s, Locate&& locate) noexcept {
+    const std::size_t slot =
+        static_cast<std::size_t>((std::bit_cast<std::uint64_t>(s) * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+    if (!(key_[slot] == s)) {
+      key_[slot] = s;
+      where_[slot] = locate();
+    }
+    return where_[slot];
+  }
+
+ private:
+  static constexpr int bits = 6;
+  double key_[std::size_t{1} << bits];
+  field::NetcdfField::Stencil where_[std::size_t{1} << bits];
+};
+struct NoLocationCache {};
+struct NoColumnMemo {
+  void reset() noexcept {}
+};
+
 // Integrates dt/ds = 1/g along the edge with the embedded Dormand-Prince 5(4)
 // pair and step-size control, one profile at a time. The local error of each
 // step is held below tolerance * h * pace, so the relative error of the travel
@@ -123,6 +157,15 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   std::size_t seen_profile[remembered];
   std::uint64_t seen_steps[remembered];
   std::size_t seen_count = 0;
+  [[maybe_unused]] std::conditional_t<std::is_same_v<Field, field::NetcdfField>, LocationCache, NoLocationCache>
+      locations;
+  [[maybe_unused]] std::conditional_t<std::is_same_v<Field, field::NetcdfField>, field::NetcdfField::ColumnMemo,
+                                      NoColumnMemo>
+      column_memo;
+  // The cell of the edge's start: where most of a short edge's points are
+  // (a function of the edge alone, so every executor locates alike).
+  [[maybe_unused]] std::size_t start_cell = 0;
+  if constexpr (std::is_same_v<Field, field::NetcdfField>) start_cell = field.cell_of(a.x, a.y);
   for (std::size_t p = 0; p < count; ++p) {
     const auto band = clip_to_bottom(profiles[p], environment, settings);
     if (!band) {
@@ -153,6 +196,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       if (band_tables != nullptr && top == profiles[p].climb_to && bottom == profiles[p].dive_to) {
         table = band_tables[p];
       }
+      if (table == nullptr) column_memo.reset();
     } else {
       (void)band_tables;
     }
@@ -164,7 +208,9 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       const double y = a.y + f * delta.y;
       Vec2 c;
       if constexpr (std::is_same_v<Field, field::NetcdfField>) {
-        c = table != nullptr ? field.band_mean_tabulated(x, y, t, table) : field.band_mean(x, y, top, bottom, t);
+        const field::NetcdfField::Stencil& where =
+            locations.at(s, [&] { return field.locate_point(x, y, start_cell); });
+        c = table != nullptr ? field.band_mean_tabulated(where, t, table) : field.band_mean(where, top, bottom, t, column_memo);
       } else if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
         c = field.band_mean_weighted(x, y, t, signature.first);  // the band's surface-layer weight
       } else {
