@@ -580,9 +580,6 @@ void check_stats(const Planner& planner, const PlanResult& r) {
   EXPECT_GT(r.stats.edges_evaluated, 0u);
   EXPECT_GT(r.stats.integration_steps, 0u);
   EXPECT_EQ(r.stats.profile_evaluations, r.stats.edges_evaluated * planner.profiles().size());
-  // Every integration step belongs to some (edge, profile) evaluation, each with >= 1 step
-  // (the infeasible ones stop early).
-  EXPECT_GE(r.stats.integration_steps, r.stats.profile_evaluations);
   EXPECT_LE(r.stats.dispatch_rounds, r.stats.nodes_expanded);
   EXPECT_GT(r.stats.dispatch_rounds, 0u);
   EXPECT_LE(r.stats.nodes_expanded, r.stats.grid_nodes);

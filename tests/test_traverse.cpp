@@ -622,6 +622,9 @@ TEST(EdgeTraverser, FirstStepOfAnEdgeMeetsTheRequirement) {
 // Still water, L = 3, max_step 1: the pace is constant, so every step is
 // accepted at max_step (the error estimate is 0 or at the rounding level, and
 // the step growth stops at max_step): three steps arriving at about 2, 4 and 6.
+// An integration stops where its least arrival, elapsed time + the rest of the
+// edge at the fastest ground speed (V = 0.5, no current) x 0.99, passes the
+// cut-off: 5.94 at the start, 5.96, 5.98 and 6 after each step.
 TEST(EdgeTraverser, CutoffStopsAtTheStepThatPassesIt) {
   const EdgeTraverser tr(uniform(0.0, 0.0), kOneBand, settings(1.0));
   const Vec2 a{0.0, 0.0};
@@ -639,7 +642,7 @@ TEST(EdgeTraverser, CutoffStopsAtTheStepThatPassesIt) {
   const struct {
     double cutoff;
     std::uint64_t steps;
-  } cases[] = {{5.0, 3u}, {3.0, 2u}, {1.0, 1u}, {-1.0, 1u}};  // the last: before the departure
+  } cases[] = {{5.99, 3u}, {5.97, 2u}, {5.95, 1u}, {5.9, 0u}, {1.0, 0u}, {-1.0, 0u}};  // the last: before the departure
   for (const auto& c : cases) {
     const Timed r = timed(tr, a, b, 0.0, 0, c.cutoff);
     EXPECT_EQ(r.time, kInf) << "cutoff " << c.cutoff;

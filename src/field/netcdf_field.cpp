@@ -489,6 +489,41 @@ double NetcdfField::speed_bound(const Region& region) const {
   return bound;
 }
 
+double NetcdfField::speed_bound_near(const Region& region) const noexcept {
+  double bound = 0.0;
+  if (lattice_nx_ == 0) return bound;
+  const double fx0 = (region.x_min - lattice_x0_) * lattice_inv_dx_;
+  const double fx1 = (region.x_max - lattice_x0_) * lattice_inv_dx_;
+  const double fy0 = (region.y_min - lattice_y0_) * lattice_inv_dy_;
+  const double fy1 = (region.y_max - lattice_y0_) * lattice_inv_dy_;
+  const auto nx = static_cast<double>(lattice_nx_);
+  const auto ny = static_cast<double>(lattice_ny_);
+  if (!(fx1 >= 0.0 && fy1 >= 0.0 && fx0 < nx && fy0 < ny)) return bound;  // no located point there
+  const auto index = [](double f, double n) { return static_cast<std::size_t>(std::clamp(std::floor(f), 0.0, n - 1.0)); };
+  const std::size_t bx0 = index(fx0, nx), bx1 = index(fx1, nx), by0 = index(fy0, ny), by1 = index(fy1, ny);
+  const std::size_t ncx = ni_ - 1;
+  for (std::size_t by = by0; by <= by1; ++by) {
+    for (std::size_t bx = bx0; bx <= bx1; ++bx) {
+      const std::size_t b = by * lattice_nx_ + bx;
+      for (std::uint32_t k = lattice_start_[b]; k < lattice_start_[b + 1]; ++k) {
+        const std::size_t c = lattice_cells_[k];
+        const CellBox& box = cell_box_[c];
+        if (box.x_max < region.x_min || box.x_min > region.x_max || box.y_max < region.y_min ||
+            box.y_min > region.y_max)
+          continue;
+        const std::size_t ci = c % ncx;
+        const std::size_t cj = c / ncx;
+        const std::size_t nodes[4] = {cj * ni_ + ci, cj * ni_ + ci + 1, (cj + 1) * ni_ + ci, (cj + 1) * ni_ + ci + 1};
+        const std::uint8_t bits = cell_wet_[c];
+        for (int n = 0; n < 4; ++n) {
+          if (bits & (1u << n)) bound = std::max(bound, node_speed_[nodes[n]]);
+        }
+      }
+    }
+  }
+  return bound;
+}
+
 DepthRange NetcdfField::depth_range() const { return {0.0, depth_max_}; }
 
 NetcdfField::NodeProfile NetcdfField::node_profile(std::size_t record, std::size_t i_file, std::size_t j_file) const {

@@ -122,6 +122,11 @@ class NetcdfField final : public CurrentField {
   /// Max |velocity| over the wet nodes of the cells meeting `region` (all
   /// records and levels): a bound, since every interpolation weight is convex.
   [[nodiscard]] double speed_bound(const Region& region) const override;
+  /// A bound on |band_mean| wherever band_mean is finite in a small region:
+  /// the max |velocity| over the wet nodes of the lattice's cells whose box
+  /// meets it (the cells a point there can be located in), cheap for an
+  /// edge's box; at least that of speed_bound's cells for any region.
+  [[nodiscard]] double speed_bound_near(const Region& region) const noexcept;
   /// 0 .. the deepest bottom (h) or level of the loaded wet nodes.
   [[nodiscard]] DepthRange depth_range() const override;
   [[nodiscard]] bool is_water(double x, double y) const override;

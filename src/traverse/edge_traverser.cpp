@@ -146,6 +146,23 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   const double h_min = 1e-7 * length;
   const double tolerance_root = std::pow(tolerance, 0.2);
 
+  // Under a cut-off, an integration stops as soon as even the fastest
+  // ground speed the edge allows (V + the largest current in the edge's box)
+  // could not finish it in time: its "least arrival" m = elapsed + rest of the
+  // edge / that speed (times 0.99, a margin over the integration's error) has
+  // passed the cut-off. A travel time is reported as the largest m seen (the
+  // final one is the travel time itself, bar a numerical error of 1 %), so a
+  // result still compares exactly with any other cut-off.
+  double current_bound = 0.0;
+  {
+    const Region box{std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)};
+    if constexpr (std::is_same_v<Field, field::NetcdfField>) {
+      current_bound = field.speed_bound_near(box);
+    } else {
+      current_bound = base.speed_bound(box);
+    }
+    if (!(current_bound >= 0.0)) current_bound = std::numeric_limits<double>::infinity();
+  }
   EdgeEnvironment environment;
   if (base.land_sampling_step() > 0.0) environment = sample_environment(base, a, b);
   // Bands whose band means are identical everywhere (band_signature) have
@@ -219,10 +236,13 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       const GroundSpeed g = ground_speed(c, e, V);
       return g.feasible ? 1.0 / g.value : 0.0;
     };
+    const double least_pace = 0.99 / (V + current_bound);
     double s = 0.0;
     double t = t0;
-    double k1 = pace(0.0, t0);
-    bool feasible = k1 != 0.0;
+    double least = length * least_pace;  // the largest "least arrival" so far, as elapsed time
+    bool feasible = !(t0 + least > cutoff);
+    double k1 = feasible ? pace(0.0, t0) : 0.0;
+    feasible = k1 != 0.0;
     // The first step follows the pace's rate of change at the start (as ode45
     // picks its first step): a long first step whose error estimate is small by
     // accident would otherwise be accepted where the pace changes fast.
@@ -275,10 +295,12 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
         s = last ? length : s + h;
         t = t_next;
         k1 = k7;  // first same as last
-        if (t0 + (t - t0) > cutoff) {
-          // Too late to matter: the time only grows from here. Compared as the
-          // search will see the arrival (departure + travel time), so a caller
-          // can tell exactly whether a result holds under a smaller cutoff.
+        least = std::max(least, (t - t0) + (length - s) * least_pace);
+        if (t0 + least > cutoff) {
+          // Too late to matter: the time only grows from here, at least this
+          // much. Compared as the search will see the arrival (departure +
+          // travel time), so a caller can tell exactly whether a result holds
+          // under a smaller cutoff.
           feasible = false;
           break;
         }
@@ -288,7 +310,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       h = std::clamp(h * factor, h_min, h_max);
     }
     counters.integration_steps += attempts;
-    out[p] = feasible ? t - t0 : infeasible_time;
+    out[p] = feasible ? std::max(t - t0, least) : infeasible_time;
     if (seen_count < remembered) {
       seen[seen_count] = signature;
       seen_profile[seen_count] = p;
