@@ -35,7 +35,8 @@ class CurrentField {
                                        double t) const = 0;
 
   /// A true upper bound on |velocity| (any depth, any time) over `region`
-  /// (used by the A* heuristic, so it must never be exceeded).
+  /// (used by the A* heuristic and by the traversal's early stop under a
+  /// cut-off, so it must never be exceeded).
   [[nodiscard]] virtual double speed_bound(const Region& region) const = 0;
 
   /// Depths the field describes (m, positive down).
