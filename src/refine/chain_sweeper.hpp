@@ -19,6 +19,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -78,19 +79,26 @@ class ChainSweeper {
   int sweeps = 0;
 
   // Sweeps a route at its resolution until it stops gaining (at most
-  // `max_sweeps` sweeps).
+  // `max_sweeps` sweeps). Sweeps alternate between moves across the chord of
+  // a waypoint's neighbours and moves along it, each axis with its own steps.
   Chain<State> level(Chain<State> route, int max_sweeps) {
     const std::size_t n = route.points.size() - 1;  // legs
-    std::vector<double> steps(route.points.size(), 0.0);
+    Steps steps;
+    for (std::vector<double>& axis : steps) axis.assign(route.points.size(), 0.0);
     for (std::size_t k = 1; k < n; ++k) {
       const double shorter = std::min(norm(route.points[k] - route.points[k - 1]),
                                       norm(route.points[k + 1] - route.points[k]));
-      steps[k] = 0.25 * shorter;
+      // Across the chord the route is already near its best (the graph's or
+      // the coarser level's optimum): small first moves there; along it, a
+      // split's new waypoint is at the middle of its leg, wherever that is.
+      steps[0][k] = shorter / 32.0;
+      steps[1][k] = 0.25 * shorter;
     }
     const double depart = model_.objective(route.at.front());
     for (int s = 0; s < max_sweeps && n >= 2 && feasible(route) && budget_left(); ++s) {
       ++sweeps;
-      Chain<State> next = sweep(route, steps);
+      const Axis axis = s % 2 == 0 ? Axis::across : Axis::along;
+      Chain<State> next = sweep(route, axis, steps);
       const bool gained = feasible(next) && arrival(next) < arrival(route);
       // The best of every route swept so far: what the refinement returns.
       best_ = std::min(best_, gained ? arrival(next) : arrival(route));
@@ -98,24 +106,36 @@ class ChainSweeper {
       if (gained) {
         const double gain = (arrival(route) - arrival(next)) / (arrival(route) - depart);
         route = std::move(next);
-        if (gain < settings_.min_gain) break;
-      } else {
-        // A sweep that does not gain (possible only where a leg's feasibility
-        // changes with its departure): try again with smaller moves.
-        for (double& h : steps) h *= 0.5;
+        // Both axes must have had their turn before a small gain ends the level.
+        if (s > 0 && gain < settings_.min_gain) break;
+      } else if (!(feasible(next) && arrival(next) == arrival(route))) {
+        // A sweep that loses (possible only where a leg's feasibility changes
+        // with its departure, or where the model's score is an estimate): try
+        // again with smaller moves. (One where no waypoint moved has already
+        // halved its axis's steps.)
+        for (std::vector<double>& a : steps) {
+          for (double& h : a) h *= 0.5;
+        }
       }
-      if (std::all_of(steps.begin() + 1, steps.end() - 1, [&](double h) { return h < min_step_; })) break;
+      const auto settled = [&](const std::vector<double>& a) {
+        return std::all_of(a.begin() + 1, a.end() - 1, [&](double h) { return h < min_step_; });
+      };
+      if (settled(steps[0]) && settled(steps[1])) break;
     }
     return route;
   }
 
  private:
+  enum class Axis { across = 0, along = 1 };
+  using Steps = std::array<std::vector<double>, 2>;  // per axis, per waypoint (length units)
+
   // One forward sweep: waypoints 1..n-1 in turn, each moved to the best point
-  // of a 5-point stencil (along and across the chord of its neighbours) or of
-  // the Newton step fitted to it, judged by the arrival at the next waypoint:
-  // with the later waypoints fixed, the goal's arrival depends on this
-  // waypoint only through that arrival, and grows with it (FIFO legs).
-  Chain<State> sweep(const Chain<State>& old, std::vector<double>& steps) {
+  // of a 3-point stencil on one axis (across or along the chord of its
+  // neighbours) or of the Newton step of the parabola through it, judged by
+  // the arrival at the next waypoint: with the later waypoints fixed, the
+  // goal's arrival depends on this waypoint only through that arrival, and
+  // grows with it (FIFO legs).
+  Chain<State> sweep(const Chain<State>& old, Axis axis, Steps& steps) {
     const std::size_t n = old.points.size() - 1;
     model_.begin_sweep(old);
     Chain<State> route = old;
@@ -124,6 +144,7 @@ class ChainSweeper {
     std::vector<State> second;
     std::vector<double> score;
     std::vector<Vec2> candidates;
+    std::vector<double>& own = steps[static_cast<std::size_t>(axis)];
     // The leg into waypoint 1 at the departure: known from the route.
     State into = route.at[1];
     for (std::size_t k = 1; k < n; ++k) {
@@ -132,18 +153,19 @@ class ChainSweeper {
       const Vec2 b = route.points[k + 1];
       const State& t = route.at[k - 1];
       const State& bound = old.at[k + 1];
-      const double h = steps[k];
+      const double h = own[k];
       Vec2 u = b - a;
       const double chord = norm(u);
       u = chord > 0.0 ? (1.0 / chord) * u : Vec2{1.0, 0.0};
-      const Vec2 w{-u.y, u.x};
+      const Vec2 d = axis == Axis::along ? u : Vec2{-u.y, u.x};
       candidates.clear();
       candidates.push_back(p);
-      // Along the chord and across it, both ways; a waypoint whose step fell
-      // below the smallest has settled and is only flown.
+      // Both ways along the axis; a waypoint whose step fell below the
+      // smallest has settled on this axis and is only flown.
       const bool settled = h < min_step_;
       if (!settled) {
-        for (const Vec2 d : {-1.0 * u, u, -1.0 * w, w}) candidates.push_back(p + h * d);
+        candidates.push_back(p - h * d);
+        candidates.push_back(p + h * d);
       }
       // Stage 1: legs into the candidates (the centre's is known).
       legs.clear();
@@ -165,12 +187,12 @@ class ChainSweeper {
       for (std::size_t c = 1; c < candidates.size(); ++c) {
         if (score[c] < score[best]) best = c;
       }
-      // The Newton step of the quadratic fitted to the stencil.
+      // The Newton step of the parabola through the stencil.
       bool newton_won = false;
       double newton_length = 0.0;
       if (const auto step = settled ? std::nullopt : newton(score)) {
-        const Vec2 q = p + h * (step->x * u + step->y * w);
-        newton_length = h * norm(*step);
+        const Vec2 q = p + (h * *step) * d;
+        newton_length = h * std::abs(*step);
         if (usable(q, a, b)) {
           std::vector<State> one;
           const ChainLeg<State> in{a, q, t, true, k - 1, bound};
@@ -194,13 +216,15 @@ class ChainSweeper {
         return route;
       }
       if (best == 0) {
-        steps[k] = 0.5 * h;
+        own[k] = 0.5 * h;
       } else {
-        steps[k] = newton_won ? std::clamp(newton_length, 0.25 * h, 2.0 * h) : 1.5 * h;
-        // A waypoint that moved unsettles its neighbours.
+        own[k] = newton_won ? std::clamp(newton_length, 0.25 * h, 2.0 * h) : 1.5 * h;
+        // A waypoint that moved unsettles its neighbours, on both axes.
         const double moved = norm(candidates[best] - p);
-        steps[k - 1] = std::max(steps[k - 1], 0.5 * moved);
-        steps[k + 1] = std::max(steps[k + 1], 0.5 * moved);
+        for (std::vector<double>& other : steps) {
+          other[k - 1] = std::max(other[k - 1], 0.5 * moved);
+          other[k + 1] = std::max(other[k + 1], 0.5 * moved);
+        }
       }
       route.points[k] = candidates[best];
       route.at[k] = first[best];
@@ -215,20 +239,15 @@ class ChainSweeper {
     return norm(q - a) > 0.5 * min_step_ && norm(q - b) > 0.5 * min_step_ && admissible_(q);
   }
 
-  // The minimiser of the quadratic through the stencil's scores along each
-  // axis (in units of the stencil step), when both are convex; at most 2
-  // steps along each.
-  static std::optional<Vec2> newton(const std::vector<double>& f) {
-    for (const double c : f) {
-      if (!std::isfinite(c)) return std::nullopt;
-    }
-    // f[0] is the centre, then -u, +u, -w, +w.
-    const double hu = f[1] - 2.0 * f[0] + f[2];
-    const double hw = f[3] - 2.0 * f[0] + f[4];
-    if (!(hu > 0.0) || !(hw > 0.0)) return std::nullopt;
-    const Vec2 s{std::clamp(-0.5 * (f[2] - f[1]) / hu, -2.0, 2.0), std::clamp(-0.5 * (f[4] - f[3]) / hw, -2.0, 2.0)};
-    if (!(norm(s) > 0.0)) return std::nullopt;
-    return s;
+  // The minimiser of the parabola through the stencil's scores (centre, -1,
+  // +1; in units of the stencil step), when it is convex; at most 2 steps.
+  static std::optional<double> newton(const std::vector<double>& f) {
+    if (f.size() < 3 || !std::isfinite(f[0]) || !std::isfinite(f[1]) || !std::isfinite(f[2])) return std::nullopt;
+    const double curvature = f[1] - 2.0 * f[0] + f[2];
+    if (!(curvature > 0.0)) return std::nullopt;
+    const double step = std::clamp(-0.5 * (f[2] - f[1]) / curvature, -2.0, 2.0);
+    if (!(step != 0.0)) return std::nullopt;
+    return step;
   }
 
   const WaypointCheck& admissible_;

@@ -251,8 +251,12 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
   Refiner refiner(admissible, settings, coster, progress);
   const double coarse = settings.coarse_leg_length > 0.0 ? settings.coarse_leg_length : 8.0 * settings.leg_length;
   const double depart = route.times.front();
+  // A starting route more than 5 % slower than the best is not refined: the
+  // sweeps gain a few percent (docs/design.md), and the straight line on the
+  // real-data examples (17-20 % slower) never caught up.
+  const double slowest = depart + 1.05 * (route.arrival() - depart);
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    if (!starts[i].feasible() || starts[i].points.size() < 3) continue;
+    if (!starts[i].feasible() || starts[i].points.size() < 3 || starts[i].arrival() > slowest) continue;
     const std::vector<Vec2> points = coarsen(starts[i].points, coarse);
     if (points.size() == starts[i].points.size()) continue;
     RoutePlan candidate = coster.fly(points, depart);
