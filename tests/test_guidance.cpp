@@ -549,8 +549,12 @@ TEST(GuidanceMission, LofotenExportIsTheFlyableListWithTheModelsRadius) {
   EXPECT_EQ(g["model"], "slocum");
   EXPECT_TRUE(g["reached"].get<bool>());
   EXPECT_EQ(g["waypoint_radius"], 150.0);
-  // The list is no slower guided than the planned route guided (it is one of the lists tried).
-  EXPECT_LE(g["travel_time"].get<double>(), 1.01 * g["route_travel_time"].get<double>());
+  // The list is no slower guided than the planned route guided (it is one of
+  // the lists tried), where the route is flyable at all: the refined route,
+  // surfacing at each of its ~100 waypoints, may not be (route_travel_time null).
+  if (!g["route_travel_time"].is_null()) {
+    EXPECT_LE(g["travel_time"].get<double>(), 1.01 * g["route_travel_time"].get<double>());
+  }
   const std::string goto_file = auvplan::testing::read_text(dir.file("goto_l10.ma"));
   EXPECT_NE(goto_file.find("list_when_wpt_dist(m) 150"), std::string::npos) << goto_file;
   EXPECT_NE(goto_file.find("(slocum guidance: "), std::string::npos) << goto_file;

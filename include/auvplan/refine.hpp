@@ -56,6 +56,11 @@ struct RefineSettings {
   std::uint64_t max_evaluations = 20000;
   /// A level stops when a sweep gains less than this fraction of the travel time.
   double min_gain = 1e-7;
+  /// > 0: a leg the refinement makes (not the starting routes' own) is used
+  /// only if its points this far apart (length units) are all admissible. The
+  /// traverser samples land more coarsely, which a free leg can slip between
+  /// at a corner of the coast; 0: no such check.
+  double land_step = 0.0;
 };
 
 struct RefineStats {

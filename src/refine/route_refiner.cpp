@@ -64,7 +64,10 @@ class LegNodes final : public NodePositions {
 // Costs legs through the executor; the executor's search runs as long as this lives.
 class Coster {
  public:
-  explicit Coster(EdgeCostExecutor& executor) : executor_(executor) { executor_.begin_search(nodes_); }
+  explicit Coster(EdgeCostExecutor& executor, const WaypointCheck* admissible = nullptr, double land_step = 0.0)
+      : executor_(executor), admissible_(admissible), land_step_(land_step) {
+    executor_.begin_search(nodes_);
+  }
   ~Coster() { executor_.end_search(); }
   Coster(const Coster&) = delete;
   Coster& operator=(const Coster&) = delete;
@@ -85,7 +88,7 @@ class Coster {
     out.assign(legs.size(), EdgeCost{});
     for (std::size_t i = 0; i < legs.size(); ++i) {
       const Leg& leg = legs[i];
-      if (!std::isfinite(leg.depart) || leg.from == leg.to) continue;
+      if (!std::isfinite(leg.depart) || leg.from == leg.to || !in_water(leg.from, leg.to)) continue;
       const auto node = static_cast<NodeId>(nodes_.points.size());
       nodes_.points.push_back(leg.from);
       nodes_.points.push_back(leg.to);
@@ -123,8 +126,23 @@ class Coster {
 
   std::uint64_t evaluations = 0;
 
+  // Every point of a -> b at most `step` apart (land_step_ by default), and
+  // at least `points` of them, is admissible (a and b are).
+  bool in_water(Vec2 a, Vec2 b, double step = 0.0, double points = 1.0) const {
+    if (admissible_ == nullptr || !(land_step_ > 0.0)) return true;
+    const double parts = std::max(points, std::ceil(norm(b - a) / (step > 0.0 ? step : land_step_)));
+    if (!(parts < 1e6)) return false;
+    const auto n = static_cast<int>(parts);
+    for (int k = 1; k < n; ++k) {
+      if (!(*admissible_)(a + (static_cast<double>(k) / n) * (b - a))) return false;
+    }
+    return true;
+  }
+
  private:
   EdgeCostExecutor& executor_;
+  const WaypointCheck* admissible_;
+  double land_step_;
   LegNodes nodes_;
   std::vector<EdgeTask> tasks_;
   std::vector<EdgeCost> costs_;
@@ -220,6 +238,53 @@ class Refiner {
   ChainSweeper<OneOcean> sweeper_;
 };
 
+// Drops the waypoints that lie on the chord of their neighbours (within
+// `tolerance`, length units) where flying the chord reaches the next waypoint
+// no later than flying through them: with FIFO legs nothing after is then
+// later. One forward pass; legs after a drop are flown again (the route's own
+// are reused while the departure is unchanged), so the times stay exact
+// re-simulations. The route itself where the result would be slower (a leg
+// whose feasibility changes with its departure).
+RoutePlan drop_collinear(const RoutePlan& route, double tolerance, Coster& coster) {
+  const std::size_t n = route.points.size() - 1;  // legs
+  if (route.points.size() < 3 || !route.feasible()) return route;
+  const auto fly = [&](Vec2 a, Vec2 b, double depart) {
+    std::vector<EdgeCost> one;
+    const Coster::Leg leg{a, b, depart};
+    coster.cost({&leg, 1}, one);
+    return one[0];
+  };
+  RoutePlan out{{route.points[0]}, {route.times[0]}, {}};
+  EdgeCost into{route.times[1], route.profiles[0]};  // the leg from out's last point into points[i]
+  bool dropped = false;
+  for (std::size_t i = 1; i < n; ++i) {
+    const Vec2 a = out.points.back();
+    const Vec2 p = route.points[i];
+    const Vec2 b = route.points[i + 1];
+    // On from p: the route's own leg while p is reached when the route says.
+    const EdgeCost via = into.arrive == route.times[i] ? EdgeCost{route.times[i + 1], route.profiles[i]}
+                                                       : fly(p, b, into.arrive);
+    const Vec2 chord = b - a;
+    const double length = norm(chord);
+    if (length > 0.0 && std::abs(cross(chord, p - a)) / length <= tolerance) {
+      const EdgeCost direct = fly(a, b, out.times.back());
+      if (direct.arrive <= via.arrive) {
+        into = direct;
+        dropped = true;
+        continue;
+      }
+    }
+    out.points.push_back(p);
+    out.times.push_back(into.arrive);
+    out.profiles.push_back(into.profile);
+    into = via;
+  }
+  out.points.push_back(route.points[n]);
+  out.times.push_back(into.arrive);
+  out.profiles.push_back(into.profile);
+  return dropped && out.arrival() <= route.arrival() ? out : route;
+}
+
 }  // namespace
 
 RoutePlan fly_route(std::span<const Vec2> points, double depart, EdgeCostExecutor& executor) {
@@ -247,7 +312,7 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
   st.start = best;
   RoutePlan route = starts[static_cast<std::size_t>(best)];
 
-  Coster coster(executor);
+  Coster coster(executor, &admissible, settings.land_step);
   Refiner refiner(admissible, settings, coster, progress);
   const double coarse = settings.coarse_leg_length > 0.0 ? settings.coarse_leg_length : 8.0 * settings.leg_length;
   const double depart = route.times.front();
@@ -267,9 +332,23 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
       st.start = static_cast<int>(i);
     }
   }
+  // Every improvement, in order: the result is the last that passes the
+  // final land check.
+  std::vector<RoutePlan> kept{starts[static_cast<std::size_t>(best)]};
+  std::vector<int> kept_start{best};
+  const auto keep = [&] {
+    const RoutePlan& last = kept.back();
+    if (route.arrival() < last.arrival() ||
+        (route.arrival() == last.arrival() && route.points.size() < last.points.size())) {
+      kept.push_back(route);
+      kept_start.push_back(st.start);
+    }
+  };
+  keep();
   // Finer and finer: split the legs, sweep again.
   ++st.levels;
   route = refiner.level(std::move(route), settings.max_sweeps);
+  keep();
   for (double leg = longest_leg(route.points); leg > settings.leg_length && refiner.budget_left();) {
     leg = std::max(0.5 * leg, settings.leg_length);
     const std::vector<Vec2> points = split_legs(route.points, leg, admissible);
@@ -278,16 +357,35 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
     const int sweeps = leg <= settings.leg_length ? 4 * settings.max_sweeps : settings.max_sweeps;
     if (points.size() == route.points.size()) {
       route = refiner.level(std::move(route), sweeps);
+      keep();
       continue;
     }
     // Split legs may fly a hair slower (integration rounding): the finer
     // route is swept first and kept only if it then gains.
     RoutePlan finer = refiner.level(coster.fly(points, depart), sweeps);
     if (finer.arrival() < route.arrival()) route = std::move(finer);
+    keep();
   }
+  // Waypoints on a straight stretch, to within the smallest move the sweeps
+  // make, are dropped where that is no slower.
+  route = drop_collinear(route, settings.min_step > 0.0 ? settings.min_step : 1e-3 * settings.leg_length, coster);
+  keep();
   st.evaluations = coster.evaluations;
   st.sweeps = refiner.sweeps();
-  return route;
+  // The final land check, 8 times as fine as the candidates' and at 256
+  // points of every leg at least: a leg that slipped past a corner of the
+  // coast between the candidates' samples falls back to an earlier route
+  // (the starting route itself is the search's and is not checked).
+  const auto in_water = [&](const RoutePlan& r) {
+    for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
+      if (!coster.in_water(r.points[i], r.points[i + 1], settings.land_step / 8.0, 256.0)) return false;
+    }
+    return true;
+  };
+  std::size_t k = kept.size() - 1;
+  while (k > 0 && !in_water(kept[k])) --k;
+  st.start = kept_start[k];
+  return std::move(kept[k]);
 }
 
 }  // namespace auvplan
