@@ -20,11 +20,17 @@ def same_route(a, b):
 
 def test_roms_dataset_plans_as_the_file(tmp_path):
     mission = mission_variant(tmp_path, "lofoten-roms", spacing=4000)
-    from_file = auvplan.plan(mission)
+    from_file = auvplan.plan(mission, refine=False)
+    refined_file = auvplan.plan(mission)
     with xr.open_dataset(DATA / "Nordic_subset.nc") as ds:
         assert np.issubdtype(ds["ocean_time"].dtype, np.datetime64)  # xarray decoded the times
-        from_dataset = auvplan.plan(mission, current=ds)
+        from_dataset = auvplan.plan(mission, current=ds, refine=False)
+        refined_dataset = auvplan.plan(mission, current=ds)
     same_route(from_dataset, from_file)
+    # The refinement's accepted moves follow differences in the last bits of
+    # the data (the waypoints drift apart by up to ~400 m along equally fast
+    # routes): the refined times agree, not the waypoints.
+    assert math.isclose(refined_dataset.travel_time, refined_file.travel_time, rel_tol=1e-6)
 
 
 def test_cf_zlevels_dataset_plans_as_the_file(tmp_path):
