@@ -6,7 +6,9 @@ the machine's load shows in the seconds, so compare the two of one case) and
 flies the straight line (evaluate --straight), and prints one row:
   case, graph time, refined time, straight-line time, closed-form or reference
   optimum and the refined gap to it, refine edge evaluations, plan seconds
-  (process wall time) off and on and their ratio.
+  (process wall time) off and on and their ratio, and the same for the
+  process's CPU time (user + system: less disturbed by other jobs on a
+  shared machine than the wall time).
 Cases: the paper's mission (reference 7.85945, the continuous optimum of a
 level-set solution), Zermelo's linear shear on the 4-sector grid of spacing
 0.03125 and 4x coarser (closed form), a strong jet crossed south to north,
@@ -19,6 +21,7 @@ import csv
 import json
 import math
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -72,10 +75,18 @@ STRONG_JET = """<mission name="strong-jet-crossing">
 """
 
 
-def run(args, allow_bad_input=False):
+def cpu_of_children():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def run(args, allow_bad_input=False, cpu=None):
     t0 = time.monotonic()
+    c0 = cpu_of_children()
     p = subprocess.run([CLI] + args, capture_output=True, text=True)
     wall = time.monotonic() - t0
+    if cpu is not None:
+        cpu.append(cpu_of_children() - c0)
     if allow_bad_input and p.returncode == 2:  # a straight line over land
         return {"travel_time": None}, wall
     if p.returncode not in (0, 3):
@@ -100,11 +111,12 @@ def main():
 
     rows = []
     header = ["case", "graph", "refined", "straight", "optimum", "refined_gap_pct", "graph_gap_pct",
-              "refine_evaluations", "plan_s_off", "plan_s_on", "ratio"]
+              "refine_evaluations", "plan_s_off", "plan_s_on", "ratio", "cpu_s_off", "cpu_s_on", "cpu_ratio"]
     print(",".join(header))
     for name, mission, optimum in cases:
-        off, wall_off = run(["plan", mission, "--json", "-q", "--refine", "off"])
-        on, wall_on = run(["plan", mission, "--json", "-q", "--refine", "on"])
+        cpu = []
+        off, wall_off = run(["plan", mission, "--json", "-q", "--refine", "off"], cpu=cpu)
+        on, wall_on = run(["plan", mission, "--json", "-q", "--refine", "on"], cpu=cpu)
         line, _ = run(["evaluate", mission, "--straight", "--json"], allow_bad_input=True)
         graph = off["travel_time"]
         refined = on["travel_time"]
@@ -122,6 +134,9 @@ def main():
             "plan_s_off": f"{wall_off:.3f}",
             "plan_s_on": f"{wall_on:.3f}",
             "ratio": f"{wall_on / wall_off:.2f}",
+            "cpu_s_off": f"{cpu[0]:.3f}",
+            "cpu_s_on": f"{cpu[1]:.3f}",
+            "cpu_ratio": f"{cpu[1] / cpu[0]:.2f}",
         }
         rows.append(row)
         print(",".join(str(row[h]) for h in header), flush=True)

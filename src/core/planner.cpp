@@ -301,8 +301,8 @@ RoutePlan Planner::refine(RoutePlan graph_route, std::span<const std::vector<Vec
   // (edge, profile) pairs where that is more (docs/design.md).
   settings.leg_length = std::max(0.25 * mission_.grid.spacing, norm(mission_.goal - start) / 64.0);
   settings.max_evaluations = std::max<std::uint64_t>(40000 / traverser_->profile_count(), nodes_expanded * grid.max_out_degree());
-  // New legs are checked for land 8 times as finely as the traverser samples it.
-  settings.land_step = traverser_->field().land_sampling_step() / 8.0;
+  // New legs are checked for land twice as finely as the traverser samples it.
+  settings.land_step = traverser_->field().land_sampling_step() / 2.0;
   RefineStats refine_stats;
   RoutePlan refined = refine_route(starts, check, settings, executor, &refine_stats, progress);
   stats.refine_evaluations = refine_stats.evaluations + line_evaluations;

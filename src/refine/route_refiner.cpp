@@ -372,13 +372,13 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
   keep();
   st.evaluations = coster.evaluations;
   st.sweeps = refiner.sweeps();
-  // The final land check, 8 times as fine as the candidates' and at 256
+  // The final land check, 32 times as fine as the candidates' and at 256
   // points of every leg at least: a leg that slipped past a corner of the
   // coast between the candidates' samples falls back to an earlier route
   // (the starting route itself is the search's and is not checked).
   const auto in_water = [&](const RoutePlan& r) {
     for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
-      if (!coster.in_water(r.points[i], r.points[i + 1], settings.land_step / 8.0, 256.0)) return false;
+      if (!coster.in_water(r.points[i], r.points[i + 1], settings.land_step / 32.0, 256.0)) return false;
     }
     return true;
   };
