@@ -295,12 +295,14 @@ RoutePlan Planner::refine(RoutePlan graph_route, std::span<const std::vector<Vec
   }
   RefineSettings settings;
   // Legs down to a quarter of the grid spacing, or a 64th of the distance
-  // where that is longer; at most as many edges as the plain search would
-  // cost for the nodes it expanded (the same on every executor), so the
-  // refined plan takes about twice the search's time at most, or 40000
-  // (edge, profile) pairs where that is more (docs/design.md).
+  // where that is longer; at most 3/4 of the edges the plain search would
+  // cost for the nodes it expanded (the same on every executor: a refinement
+  // edge costs about as much time as a search edge, so the refined plan
+  // takes well under twice the unrefined one's time), or 40000 (edge,
+  // profile) pairs where that is more (docs/design.md).
   settings.leg_length = std::max(0.25 * mission_.grid.spacing, norm(mission_.goal - start) / 64.0);
-  settings.max_evaluations = std::max<std::uint64_t>(40000 / traverser_->profile_count(), nodes_expanded * grid.max_out_degree());
+  settings.max_evaluations =
+      std::max<std::uint64_t>(40000 / traverser_->profile_count(), 3 * nodes_expanded * grid.max_out_degree() / 4);
   // New legs are checked for land twice as finely as the traverser samples it.
   settings.land_step = traverser_->field().land_sampling_step() / 2.0;
   RefineStats refine_stats;
