@@ -244,6 +244,37 @@ TEST(RefineStraightLine, IsNeverSlowerThanTheFeasibleStraightLine) {
   EXPECT_LE(refined.travel_time, graph.travel_time);
 }
 
+// In a steady uniform current along the track the straight line is optimal
+// (T = L / (V + u)): the sweeps find nothing better, and the waypoints on it
+// are dropped where flying the chord is no slower, the times still exact
+// re-simulations of the legs that are left.
+TEST(RefineCollinear, DropsWaypointsOfAStraightRouteWhereNoSlower) {
+  Mission m = zermelo_mission(2, 0.25);
+  m.name = "along";
+  m.current.model = "uniform";
+  m.current.parameters = {{"u", 0.3}};
+  const Planner planner(m);
+  auto executor = make_local_executor(planner.traverser(), ExecutorConfig{});
+  std::vector<Vec2> points;
+  for (int i = 0; i <= 16; ++i) points.push_back({0.25 * i, 0.0});
+  const RoutePlan line = fly_route(points, 0.0, *executor);
+  ASSERT_TRUE(line.feasible());
+  EXPECT_NEAR(line.arrival(), 4.0 / 1.3, 1e-9);
+  const WaypointCheck inside = [&](Vec2 p) { return m.region.contains(p); };
+  RefineSettings settings;
+  settings.leg_length = 0.25;
+  settings.max_evaluations = 2000;
+  const RoutePlan refined = refine_route({&line, 1}, inside, settings, *executor);
+  ASSERT_TRUE(refined.feasible());
+  EXPECT_LE(refined.arrival(), line.arrival());
+  EXPECT_NEAR(refined.arrival(), 4.0 / 1.3, 1e-9);
+  EXPECT_LT(refined.points.size(), points.size());
+  EXPECT_EQ(refined.points.front(), points.front());
+  EXPECT_EQ(refined.points.back(), points.back());
+  for (const Vec2 p : refined.points) EXPECT_NEAR(p.y, 0.0, 1e-9);
+  EXPECT_EQ(simulate_route(planner.traverser(), refined.points, refined.profiles, 0.0), refined.times);
+}
+
 // A random jet mission, small enough to plan many times.
 Mission random_mission(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
