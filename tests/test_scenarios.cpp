@@ -271,6 +271,51 @@ TEST(RobustSearch, EqualsBruteForceOverAllSimplePathsForBothObjectives) {
   EXPECT_GT(routes, 100);  // the cases are not all without a route
 }
 
+TEST(RobustSearch, SpeculationOnTheNextLabelsChangesOnlyTheBatches) {
+  const std::uint64_t seed = test_seed();
+  SCOPED_TRACE("AUVPLAN_TEST_SEED=" + std::to_string(seed));
+  std::mt19937_64 rng(seed + 1);
+  int compared = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    RandomCase c = make_case(rng);
+    std::vector<double> depart(c.K);
+    for (std::size_t k = 0; k < c.K; ++k) depart[k] = 0.2 * static_cast<double>(k) + 0.1 * trial;
+    for (const ScenarioObjective objective : {ScenarioObjective::worst, ScenarioObjective::expected}) {
+      for (const std::size_t cap : {std::size_t{0}, std::size_t{1}, std::size_t{2}}) {
+        RobustSearchOptions options;
+        options.objective = objective;
+        options.weights = c.weights;
+        options.profiles = c.P;
+        options.lower_bounds = c.bounds;
+        options.max_labels_per_node = cap;
+        const NodeId goal = static_cast<NodeId>(c.n - 1);
+        const RobustSearchOutcome one = robust_search(c.graph, 0, goal, depart, c.costs, options);
+        for (const std::size_t lookahead : {std::size_t{2}, std::size_t{5}}) {
+          SCOPED_TRACE("trial " + std::to_string(trial) + " " + to_string(objective) + " cap " + std::to_string(cap) +
+                       " lookahead " + std::to_string(lookahead));
+          options.lookahead = lookahead;
+          const RobustSearchOutcome o = robust_search(c.graph, 0, goal, depart, c.costs, options);
+          ASSERT_EQ(o.status, one.status);
+          EXPECT_EQ(o.nodes, one.nodes);
+          EXPECT_EQ(o.profiles, one.profiles);
+          EXPECT_EQ(o.times, one.times);
+          EXPECT_EQ(o.objective, one.objective);
+          EXPECT_EQ(o.lower_bound, one.lower_bound);
+          EXPECT_EQ(o.stats.labels_created, one.stats.labels_created);
+          EXPECT_EQ(o.stats.labels_expanded, one.stats.labels_expanded);
+          EXPECT_EQ(o.stats.labels_superseded, one.stats.labels_superseded);
+          EXPECT_EQ(o.stats.labels_discarded, one.stats.labels_discarded);
+          EXPECT_EQ(o.stats.candidates, one.stats.candidates);
+          EXPECT_EQ(o.stats.pruned_by_bound, one.stats.pruned_by_bound);
+          EXPECT_EQ(o.stats.dominated, one.stats.dominated);
+          if (o.stats.labels_expanded > 1) ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 300);  // most cases expand more than the start
+}
+
 // ---------------------------------------------------------------------------
 // Missions: one scenario and identical scenarios are the plain planner.
 // ---------------------------------------------------------------------------
@@ -417,20 +462,31 @@ TEST_F(ThreeJets, EvaluatingTheRobustRouteWithItsProfilesReproducesItBitForBit) 
 }
 
 TEST_F(ThreeJets, ThreadsExecutorIsBitIdenticalToSerial) {
-  ExecutorConfig config;
-  config.kind = ExecutorKind::threads;
-  config.workers = 2;
-  const std::unique_ptr<ScenarioExecutor> threads = make_scenario_executor(planner_->traversers(), config);
-  ScenarioRequest request;
-  request.executor = threads.get();
-  const PlanResult t = planner_->plan(request);
-  expect_same_route(*result_, t, false);
-  for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(t.scenarios->scenarios[k].arrival_time, result_->scenarios->scenarios[k].arrival_time);
+  // Lookahead 1 asks for the very same flights; auto (speculation on the
+  // next labels) and 7 fly more, the route and the labels the same.
+  for (const int lookahead : {1, 0, 7}) {
+    SCOPED_TRACE("lookahead " + std::to_string(lookahead));
+    ExecutorConfig config;
+    config.kind = ExecutorKind::threads;
+    config.workers = 2;
+    config.lookahead = lookahead;
+    const std::unique_ptr<ScenarioExecutor> threads = make_scenario_executor(planner_->traversers(), config);
+    ScenarioRequest request;
+    request.executor = threads.get();
+    const PlanResult t = planner_->plan(request);
+    expect_same_route(*result_, t, false);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(t.scenarios->scenarios[k].arrival_time, result_->scenarios->scenarios[k].arrival_time);
+    }
+    EXPECT_EQ(t.scenarios->labels_created, result_->scenarios->labels_created);
+    EXPECT_EQ(t.scenarios->labels_expanded, result_->scenarios->labels_expanded);
+    if (lookahead == 1) {
+      EXPECT_EQ(t.stats.profile_evaluations, result_->stats.profile_evaluations);
+      EXPECT_EQ(t.stats.integration_steps, result_->stats.integration_steps);
+    } else {
+      EXPECT_LT(t.stats.dispatch_rounds, result_->stats.dispatch_rounds);
+    }
   }
-  EXPECT_EQ(t.stats.profile_evaluations, result_->stats.profile_evaluations);
-  EXPECT_EQ(t.stats.integration_steps, result_->stats.integration_steps);
-  EXPECT_EQ(t.scenarios->labels_created, result_->scenarios->labels_created);
 }
 
 TEST(ScenarioPlanner, TheIncumbentChangesTheWorkNotTheRoute) {
@@ -734,7 +790,9 @@ TEST(ScenarioReplan, NeverWorseThanFlyingOnAlongThePreviousRoute) {
   for (std::size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(t.scenarios->scenarios[k].arrival_time, replanned.scenarios->scenarios[k].arrival_time);
   }
-  EXPECT_EQ(t.stats.profile_evaluations, replanned.stats.profile_evaluations);
+  // The same labels (speculation on the next labels flies more profiles).
+  EXPECT_EQ(t.scenarios->labels_created, replanned.scenarios->labels_created);
+  EXPECT_EQ(t.scenarios->labels_expanded, replanned.scenarios->labels_expanded);
   // A start on land in one scenario (here: outside every field's data) is bad input.
   ScenarioRequest outside;
   outside.start = Vec2{30.0, 0.0};

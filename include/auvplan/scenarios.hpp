@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -46,6 +47,11 @@ class ScenarioCostBatch {
   /// arrive after its cut-off. Deterministic: the same tasks give bit-identical
   /// arrivals however the work is spread.
   virtual void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) = 0;
+  /// Tasks of several scenarios in one batch (tasks[i] in scenarios[i]): the
+  /// same arrivals as evaluate. The default calls evaluate once per run of
+  /// tasks of one scenario.
+  virtual void evaluate_mixed(std::span<const std::uint32_t> scenarios, std::span<const ScenarioEdgeTask> tasks,
+                              std::span<double> arrivals);
 };
 
 struct RobustSearchOptions {
@@ -63,6 +69,13 @@ struct RobustSearchOptions {
   /// key among the new one and the node's unexpanded ones, is discarded, and
   /// the outcome's lower_bound says how much better the optimum may be.
   std::size_t max_labels_per_node = 0;
+  /// Labels flown per batch (>= 1; 0 counts as 1): the expanded one and up
+  /// to lookahead - 1 more next in the queue, round by round, against the
+  /// state of then (speculation: fewer, larger batches for parallel
+  /// executors). The route, the labels and every stat but batches and
+  /// evaluations are those of lookahead 1; speculative work on labels that
+  /// are never expanded, or flown again under a later cut-off, is extra.
+  std::size_t lookahead = 1;
   /// Called every 64 labels expanded (on_progress: labels expanded, graph
   /// nodes) on the search's thread; an exception it throws (Cancelled) stops
   /// the search. Null: none.
@@ -121,7 +134,17 @@ class ScenarioExecutor : public ScenarioCostBatch {
   virtual void begin_search(std::span<const Vec2> positions) = 0;
   [[nodiscard]] virtual TraverseCounters counters() const = 0;
   [[nodiscard]] virtual const ExecutorConfig& config() const = 0;
+  /// Runs job(0) ... job(count - 1), independent of each other, on the
+  /// executor's workers (serial: in order); the first exception is rethrown.
+  virtual void for_each(std::size_t count, const std::function<void(std::size_t)>& job) = 0;
 };
+
+/// Labels per batch of the robust search when the executor's lookahead is
+/// auto (0) and it is parallel; serial: 1.
+inline constexpr std::size_t default_scenario_lookahead = 4;
+/// The robust search's lookahead for `config`: its lookahead when set, else
+/// 1 serially and default_scenario_lookahead in parallel.
+[[nodiscard]] std::size_t scenario_lookahead(const ExecutorConfig& config) noexcept;
 
 /// Serial and threads executors; mpi and hybrid are refused (InputError).
 [[nodiscard]] std::unique_ptr<ScenarioExecutor> make_scenario_executor(std::vector<const EdgeTraverser*> traversers,

@@ -45,6 +45,16 @@ bool no_later(const double* a, const double* b, std::size_t k) noexcept {
 
 }  // namespace
 
+void ScenarioCostBatch::evaluate_mixed(std::span<const std::uint32_t> scenarios,
+                                       std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) {
+  for (std::size_t i = 0; i < tasks.size();) {
+    std::size_t j = i + 1;
+    while (j < tasks.size() && scenarios[j] == scenarios[i]) ++j;
+    evaluate(scenarios[i], tasks.subspan(i, j - i), arrivals.subspan(i, j - i));
+    i = j;
+  }
+}
+
 double objective_value(ScenarioObjective objective, std::span<const double> weights,
                        std::span<const double> arrivals) noexcept {
   double value = objective == ScenarioObjective::worst ? -infeasible_time : 0.0;
@@ -154,125 +164,288 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
 
   add_label(start, no_label, -1, depart.data());
 
-  std::vector<NodeId> heads(graph.max_out_degree());
-  std::vector<double> cand;      // candidate arrivals: [(head index * P + p) * K + k]
-  std::vector<char> alive;       // per candidate
-  std::vector<ScenarioEdgeTask> tasks;
-  std::vector<std::uint32_t> task_candidate;
+  // One expansion of a label: the pairs (head, profile) of its node, flown
+  // scenario by scenario ("rounds"); a pair that fails in one round is not
+  // flown in the next.
+  struct Expansion {
+    std::uint32_t label = no_label;
+    NodeId u = no_node;
+    std::vector<NodeId> heads;
+    std::size_t degree = 0;
+    std::size_t count = 0;
+    std::vector<double> own;          // the label's arrivals (labels may reallocate)
+    std::vector<double> cand;         // candidate arrivals: [(head index * P + p) * K + k]
+    std::vector<char> alive;          // per candidate
+    std::vector<double> earliest;     // [head index * K + k]: lower bound on the arrival there
+    std::vector<double> head_cutoff;  // per head: round 0's cut-off from the labels there
+    std::vector<std::size_t> order;   // the scenarios in the order they are flown
+    std::vector<char> flown;          // per scenario: flown in an earlier round
+    std::size_t round = 0;
+    std::vector<ScenarioEdgeTask> tasks;         // this round's
+    std::vector<std::uint32_t> task_candidate;   // per task
+  };
+
+  // Sets up the expansion of `label` against the search's current state.
+  const auto begin_expansion = [&](Expansion& e, std::uint32_t label) {
+    e.label = label;
+    e.u = labels[label].node;
+    const NodeId u = e.u;
+    e.heads.resize(graph.max_out_degree());
+    e.own.assign(arrivals.begin() + static_cast<std::ptrdiff_t>(label * K),
+                 arrivals.begin() + static_cast<std::ptrdiff_t>((label + 1) * K));
+    const std::vector<double>& own = e.own;
+    e.degree = graph.out_edges(u, e.heads);
+    e.count = e.degree * P;
+    e.cand.assign(e.count * K, infeasible_time);
+    e.alive.assign(e.count, 1);
+    e.round = 0;
+    // A lower bound on the arrival at each head in each scenario: no earlier
+    // than the departure plus the drop of the consistent bound (less a
+    // rounding margin, so that it never exceeds the true arrival).
+    e.earliest.resize(e.degree * K);
+    e.head_cutoff.resize(e.degree);
+    for (std::size_t i = 0; i < e.degree; ++i) {
+      for (std::size_t k = 0; k < K; ++k) {
+        const double drop = h(u, k) - h(e.heads[i], k);
+        e.earliest[i * K + k] = std::max(own[k], own[k] + drop - 1e-9 * (1.0 + std::abs(own[k]) + std::abs(drop)));
+      }
+      // A head that no pair can serve is not flown at all: the earliest
+      // arrivals already cannot beat the best route, or a label there is no
+      // later than them in every scenario (so it dominates every pair).
+      const double* ea = &e.earliest[i * K];
+      bool hopeless = key_of(ea, e.heads[i]) > best;
+      for (std::size_t j = 0; j < at_node[e.heads[i]].size() && !hopeless; ++j) {
+        hopeless = no_later(&arrivals[static_cast<std::size_t>(at_node[e.heads[i]][j]) * K], ea, K);
+      }
+      if (hopeless) std::fill(e.alive.begin() + static_cast<std::ptrdiff_t>(i * P),
+                              e.alive.begin() + static_cast<std::ptrdiff_t>((i + 1) * P), 0);
+    }
+    // For the worst case, the scenario whose bound on the objective is
+    // largest at u goes first (ties: the lower index): it is the one most
+    // likely to end a pair's hopes. Which pairs survive does not depend on
+    // the order (every cut-off only drops what the final tests would), so
+    // the order changes the work, never the labels.
+    e.order.resize(K);
+    for (std::size_t k = 0; k < K; ++k) e.order[k] = k;
+    if (worst) {
+      std::stable_sort(e.order.begin(), e.order.end(),
+                       [&](std::size_t x, std::size_t y) { return own[x] + h(u, x) > own[y] + h(u, y); });
+    }
+    e.flown.assign(K, 0);
+  };
+
+  // This round's tasks, with cut-offs from the search's current state; none
+  // when the rounds are over or no pair is left.
+  const auto round_tasks = [&](Expansion& e) {
+    e.tasks.clear();
+    e.task_candidate.clear();
+    if (e.round >= K) return;
+    const std::size_t k = e.order[e.round];
+    for (std::size_t c = 0; c < e.count; ++c) {
+      if (!e.alive[c]) continue;
+      const std::size_t head = c / P;
+      const NodeId v = e.heads[head];
+      double cutoff = limit(best, &e.cand[c * K], e.flown.data(), e.own.data(), v, e.u, k);
+      // A label of v no later in every other scenario than this pair (known
+      // arrivals for the scenarios flown, lower bounds for the rest)
+      // dominates it if it arrives later than that label in this one.
+      // Round 0 does not depend on the profile: once per head.
+      if (e.round > 0 || c % P == 0) {
+        double by_labels = infeasible_time;
+        for (const std::uint32_t l : at_node[v]) {
+          const double* b = &arrivals[static_cast<std::size_t>(l) * K];
+          bool below = true;
+          for (std::size_t j = 0; j < K && below; ++j) {
+            if (j != k) below = b[j] <= (e.flown[j] ? e.cand[c * K + j] : e.earliest[head * K + j]);
+          }
+          if (below) by_labels = std::min(by_labels, b[k]);
+        }
+        if (e.round == 0) e.head_cutoff[head] = by_labels;
+        cutoff = std::min(cutoff, by_labels);
+      } else {
+        cutoff = std::min(cutoff, e.head_cutoff[head]);
+      }
+      e.tasks.push_back({e.u, v, static_cast<std::uint32_t>(c % P), e.own[k], cutoff});
+      e.task_candidate.push_back(static_cast<std::uint32_t>(c));
+    }
+  };
+
+  // This round's arrivals (results[i] for tasks[i]) taken in.
+  const auto apply_round = [&](Expansion& e, const double* results) {
+    const std::size_t k = e.order[e.round];
+    for (std::size_t i = 0; i < e.tasks.size(); ++i) {
+      const std::uint32_t c = e.task_candidate[i];
+      if (results[i] < infeasible_time && results[i] <= e.tasks[i].cutoff) {
+        e.cand[c * K + k] = results[i];
+      } else {
+        e.alive[c] = 0;
+      }
+    }
+    e.flown[k] = 1;
+    ++e.round;
+  };
+
+  // Speculation (lookahead > 1): the next labels in the queue are flown
+  // together with the one expanded, against the state of now. Labels are
+  // only ever superseded by ones that dominate them and `best` only falls,
+  // so their cut-offs then are no tighter than when they are expanded: an
+  // arrival kept then was flown now, and exactly (a traverser's returned
+  // times do not depend on the cut-off). What a later label cap changed is
+  // flown again: a result is used only if it is finite or was cut off at no
+  // less than the cut-off asked for now.
+  struct Speculated {
+    std::vector<double> value;   // [c * K + k]
+    std::vector<double> cutoff;  // the cut-off it was flown under; -infinity: not flown
+  };
+  const std::size_t lookahead = std::max<std::size_t>(1, options.lookahead);
+  std::vector<Speculated> slots;
+  std::vector<std::uint32_t> free_slots;
+  std::vector<std::int32_t> slot_of;  // per label; -1: none
+  const auto slot_index = [&](std::uint32_t label) -> std::int32_t {
+    return label < slot_of.size() ? slot_of[label] : -1;
+  };
+  const auto release = [&](std::uint32_t label) {
+    const std::int32_t s = slot_index(label);
+    if (s < 0) return;
+    free_slots.push_back(static_cast<std::uint32_t>(s));
+    slot_of[label] = -1;
+  };
+  std::vector<Expansion> group(lookahead);
+  std::vector<ScenarioEdgeTask> batch;
+  std::vector<std::uint32_t> batch_scenario;
+  std::vector<double> batch_results;
+  std::vector<std::size_t> peek;  // heap positions, a min-heap on the entries
+  const auto peek_greater = [&](std::size_t a, std::size_t b) { return heap[a] > heap[b]; };
+  const auto speculate = [&](std::uint32_t first) {
+    // The labels next in the queue: the popped one and up to lookahead - 1
+    // more that would be expanded (looking at no more than 4 * lookahead).
+    std::size_t members = 0;
+    begin_expansion(group[members++], first);
+    peek.clear();
+    if (!heap.empty()) peek.push_back(0);
+    for (std::size_t looked = 0; !peek.empty() && members < lookahead && looked < 4 * lookahead; ++looked) {
+      std::pop_heap(peek.begin(), peek.end(), peek_greater);
+      const std::size_t at = peek.back();
+      peek.pop_back();
+      for (const std::size_t child : {2 * at + 1, 2 * at + 2}) {
+        if (child < heap.size()) {
+          peek.push_back(child);
+          std::push_heap(peek.begin(), peek.end(), peek_greater);
+        }
+      }
+      const QueueEntry& q = heap[at];
+      if (q.node == goal || q.key > best || labels[q.label].dead || slot_index(q.label) >= 0) continue;
+      begin_expansion(group[members++], q.label);
+    }
+    for (std::size_t i = 0; i < members; ++i) {
+      const std::uint32_t label = group[i].label;
+      if (slot_of.size() <= label) slot_of.resize(labels.size(), -1);
+      std::uint32_t s;
+      if (free_slots.empty()) {
+        s = static_cast<std::uint32_t>(slots.size());
+        slots.emplace_back();
+      } else {
+        s = free_slots.back();
+        free_slots.pop_back();
+      }
+      slots[s].value.assign(group[i].count * K, infeasible_time);
+      slots[s].cutoff.assign(group[i].count * K, -infeasible_time);
+      slot_of[label] = static_cast<std::int32_t>(s);
+    }
+    // Round by round, every member's tasks in one batch.
+    for (std::size_t round = 0; round < K; ++round) {
+      batch.clear();
+      batch_scenario.clear();
+      for (std::size_t i = 0; i < members; ++i) {
+        Expansion& e = group[i];
+        round_tasks(e);
+        batch.insert(batch.end(), e.tasks.begin(), e.tasks.end());
+        batch_scenario.insert(batch_scenario.end(), e.tasks.size(), static_cast<std::uint32_t>(e.order[round]));
+      }
+      if (batch.empty()) break;
+      batch_results.resize(batch.size());
+      costs.evaluate_mixed(batch_scenario, batch, batch_results);
+      ++stats.batches;
+      stats.evaluations += batch.size();
+      std::size_t at = 0;
+      for (std::size_t i = 0; i < members; ++i) {
+        Expansion& e = group[i];
+        Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
+        const std::size_t k = e.order[round];
+        for (std::size_t t = 0; t < e.tasks.size(); ++t) {
+          const std::size_t c = e.task_candidate[t];
+          s.value[c * K + k] = batch_results[at + t];
+          s.cutoff[c * K + k] = e.tasks[t].cutoff;
+        }
+        apply_round(e, batch_results.data() + at);
+        at += e.tasks.size();
+      }
+    }
+  };
+
+  Expansion ex;
   std::vector<double> results;
-  std::vector<double> own;       // the expanded label's arrivals (labels may reallocate)
-  std::vector<double> earliest;  // [head index * K + k]: lower bound on the arrival there
-  std::vector<double> head_cutoff;  // per head: round 0's cut-off from the labels there
-  std::vector<std::size_t> order(K);  // the scenarios in the order they are flown
-  std::vector<char> flown(K);         // per scenario: flown in an earlier round
+  std::vector<ScenarioEdgeTask> missed;
+  std::vector<std::size_t> missed_at;
+  std::vector<double> missed_results;
   std::uint32_t found = no_label;
 
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
     const QueueEntry top = heap.back();
     heap.pop_back();
-    if (labels[top.label].dead) continue;
+    if (labels[top.label].dead) {
+      release(top.label);
+      continue;
+    }
     if (top.node == goal) {
       found = top.label;
       break;
     }
     if (top.key > best) continue;  // cannot beat a route already found
-    const NodeId u = top.node;
     labels[top.label].expanded = true;
     ++stats.labels_expanded;
     if (options.progress && (stats.labels_expanded & 63u) == 0) {
       options.progress->on_progress(stats.labels_expanded, graph.node_count());
     }
-    own.assign(arrivals.begin() + static_cast<std::ptrdiff_t>(top.label * K),
-               arrivals.begin() + static_cast<std::ptrdiff_t>((top.label + 1) * K));
-    const std::size_t degree = graph.out_edges(u, heads);
-    const std::size_t count = degree * P;
-    cand.assign(count * K, infeasible_time);
-    alive.assign(count, 1);
-    // A lower bound on the arrival at each head in each scenario: no earlier
-    // than the departure plus the drop of the consistent bound (less a
-    // rounding margin, so that it never exceeds the true arrival).
-    earliest.resize(degree * K);
-    head_cutoff.resize(degree);
-    for (std::size_t i = 0; i < degree; ++i) {
-      for (std::size_t k = 0; k < K; ++k) {
-        const double drop = h(u, k) - h(heads[i], k);
-        earliest[i * K + k] = std::max(own[k], own[k] + drop - 1e-9 * (1.0 + std::abs(own[k]) + std::abs(drop)));
-      }
-      // A head that no pair can serve is not flown at all: the earliest
-      // arrivals already cannot beat the best route, or a label there is no
-      // later than them in every scenario (so it dominates every pair).
-      const double* e = &earliest[i * K];
-      bool hopeless = key_of(e, heads[i]) > best;
-      for (std::size_t j = 0; j < at_node[heads[i]].size() && !hopeless; ++j) {
-        hopeless = no_later(&arrivals[static_cast<std::size_t>(at_node[heads[i]][j]) * K], e, K);
-      }
-      if (hopeless) std::fill(alive.begin() + static_cast<std::ptrdiff_t>(i * P),
-                              alive.begin() + static_cast<std::ptrdiff_t>((i + 1) * P), 0);
-    }
-    // Scenario by scenario: a pair that fails in one is not flown in the
-    // next. For the worst case, the scenario whose bound on the objective is
-    // largest at u goes first (ties: the lower index): it is the one most
-    // likely to end a pair's hopes. Which pairs survive does not depend on
-    // the order (every cut-off only drops what the final tests would), so
-    // the order changes the work, never the labels.
-    for (std::size_t k = 0; k < K; ++k) order[k] = k;
-    if (worst) {
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t x, std::size_t y) { return own[x] + h(u, x) > own[y] + h(u, y); });
-    }
-    std::fill(flown.begin(), flown.end(), 0);
+    if (lookahead > 1 && slot_index(top.label) < 0) speculate(top.label);
+    const std::int32_t slot = slot_index(top.label);
+    begin_expansion(ex, top.label);
     for (std::size_t round = 0; round < K; ++round) {
-      const std::size_t k = order[round];
-      tasks.clear();
-      task_candidate.clear();
-      for (std::size_t c = 0; c < count; ++c) {
-        if (!alive[c]) continue;
-        const NodeId v = heads[c / P];
-        double cutoff = limit(best, &cand[c * K], flown.data(), own.data(), v, u, k);
-        // A label of v no later in every other scenario than this pair (known
-        // arrivals for the scenarios flown, lower bounds for the rest)
-        // dominates it if it arrives later than that label in this one.
-        // Round 0 does not depend on the profile: once per head.
-        const std::size_t head = c / P;
-        if (round > 0 || c % P == 0) {
-          double by_labels = infeasible_time;
-          for (const std::uint32_t l : at_node[v]) {
-            const double* b = &arrivals[static_cast<std::size_t>(l) * K];
-            bool below = true;
-            for (std::size_t j = 0; j < K && below; ++j) {
-              if (j != k) below = b[j] <= (flown[j] ? cand[c * K + j] : earliest[head * K + j]);
-            }
-            if (below) by_labels = std::min(by_labels, b[k]);
+      round_tasks(ex);
+      if (ex.tasks.empty()) break;
+      const std::size_t k = ex.order[round];
+      results.resize(ex.tasks.size());
+      missed.clear();
+      missed_at.clear();
+      for (std::size_t i = 0; i < ex.tasks.size(); ++i) {
+        if (slot >= 0) {
+          const Speculated& s = slots[static_cast<std::size_t>(slot)];
+          const std::size_t at = static_cast<std::size_t>(ex.task_candidate[i]) * K + k;
+          if (s.value[at] < infeasible_time || s.cutoff[at] >= ex.tasks[i].cutoff) {
+            results[i] = s.value[at];
+            continue;
           }
-          if (round == 0) head_cutoff[head] = by_labels;
-          cutoff = std::min(cutoff, by_labels);
-        } else {
-          cutoff = std::min(cutoff, head_cutoff[head]);
         }
-        tasks.push_back({u, v, static_cast<std::uint32_t>(c % P), own[k], cutoff});
-        task_candidate.push_back(static_cast<std::uint32_t>(c));
+        missed.push_back(ex.tasks[i]);
+        missed_at.push_back(i);
       }
-      if (tasks.empty()) break;
-      results.resize(tasks.size());
-      costs.evaluate(k, tasks, results);
-      ++stats.batches;
-      stats.evaluations += tasks.size();
-      for (std::size_t i = 0; i < tasks.size(); ++i) {
-        const std::uint32_t c = task_candidate[i];
-        if (results[i] < infeasible_time && results[i] <= tasks[i].cutoff) {
-          cand[c * K + k] = results[i];
-        } else {
-          alive[c] = 0;
-        }
+      if (!missed.empty()) {
+        missed_results.resize(missed.size());
+        costs.evaluate(k, missed, missed_results);
+        ++stats.batches;
+        stats.evaluations += missed.size();
+        for (std::size_t i = 0; i < missed.size(); ++i) results[missed_at[i]] = missed_results[i];
       }
-      flown[k] = 1;
+      apply_round(ex, results.data());
     }
-    for (std::size_t c = 0; c < count; ++c) {
-      if (!alive[c]) continue;
+    release(top.label);
+    const NodeId u = top.node;
+    for (std::size_t c = 0; c < ex.count; ++c) {
+      if (!ex.alive[c]) continue;
       ++stats.candidates;
-      const NodeId v = heads[c / P];
-      const double* a = &cand[c * K];
+      const NodeId v = ex.heads[c / P];
+      const double* a = &ex.cand[c * K];
       // The bound test in the cut-offs' own form, so that a candidate kept by
       // a cut-off is not pruned here and one scenario behaves as the plain search.
       bool pruned = false;

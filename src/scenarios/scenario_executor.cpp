@@ -18,8 +18,9 @@ namespace auvplan {
 namespace {
 
 struct Run {
-  std::size_t first = 0;  // first task
-  std::size_t count = 0;  // tasks (consecutive profiles)
+  std::size_t first = 0;     // first task
+  std::size_t count = 0;     // tasks (consecutive profiles)
+  std::size_t scenario = 0;  // whose traverser flies them
 };
 
 class LocalScenarioExecutor : public ScenarioExecutor {
@@ -32,25 +33,38 @@ class LocalScenarioExecutor : public ScenarioExecutor {
   void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
     if (scenario >= traversers_.size()) throw Error(ErrorCode::internal, "scenario executor: no such scenario");
     runs_.clear();
+    for (std::size_t i = 0; i < tasks.size(); ++i) add(tasks, i, scenario);
+    run_all(tasks, arrivals);
+  }
+  void evaluate_mixed(std::span<const std::uint32_t> scenarios, std::span<const ScenarioEdgeTask> tasks,
+                      std::span<double> arrivals) override {
+    runs_.clear();
     for (std::size_t i = 0; i < tasks.size(); ++i) {
-      const ScenarioEdgeTask& t = tasks[i];
-      if (!runs_.empty()) {
-        Run& last = runs_.back();
-        const ScenarioEdgeTask& p = tasks[last.first + last.count - 1];
-        if (p.from == t.from && p.to == t.to && p.depart == t.depart && p.cutoff == t.cutoff &&
-            p.profile + 1 == t.profile) {
-          ++last.count;
-          continue;
-        }
-      }
-      runs_.push_back({i, 1});
+      if (scenarios[i] >= traversers_.size()) throw Error(ErrorCode::internal, "scenario executor: no such scenario");
+      add(tasks, i, scenarios[i]);
     }
-    run_all(*traversers_[scenario], tasks, arrivals);
+    run_all(tasks, arrivals);
   }
 
  protected:
-  void fly(const EdgeTraverser& traverser, const Run& run, std::span<const ScenarioEdgeTask> tasks,
+  // Task i joins the last run if it continues it (same edge, departure,
+  // cut-off and scenario, the next profile).
+  void add(std::span<const ScenarioEdgeTask> tasks, std::size_t i, std::size_t scenario) {
+    const ScenarioEdgeTask& t = tasks[i];
+    if (!runs_.empty()) {
+      Run& last = runs_.back();
+      const ScenarioEdgeTask& p = tasks[last.first + last.count - 1];
+      if (last.scenario == scenario && p.from == t.from && p.to == t.to && p.depart == t.depart &&
+          p.cutoff == t.cutoff && p.profile + 1 == t.profile) {
+        ++last.count;
+        return;
+      }
+    }
+    runs_.push_back({i, 1, scenario});
+  }
+  void fly(const Run& run, std::span<const ScenarioEdgeTask> tasks,
            std::span<double> arrivals, TraverseCounters& counters) const {
+    const EdgeTraverser& traverser = *traversers_[run.scenario];
     const ScenarioEdgeTask& t = tasks[run.first];
     if (t.from >= positions_.size() || t.to >= positions_.size()) {
       throw Error(ErrorCode::internal, "scenario executor: begin_search was not called for this graph");
@@ -59,8 +73,7 @@ class LocalScenarioExecutor : public ScenarioExecutor {
     traverser.travel_times(positions_[t.from], positions_[t.to], t.depart, t.profile, out, counters, t.cutoff);
     for (double& a : out) a = t.depart + a;  // as the plain search: departure + travel time
   }
-  virtual void run_all(const EdgeTraverser& traverser, std::span<const ScenarioEdgeTask> tasks,
-                       std::span<double> arrivals) = 0;
+  virtual void run_all(std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) = 0;
 
   std::vector<const EdgeTraverser*> traversers_;
   ExecutorConfig config_;
@@ -72,11 +85,13 @@ class SerialScenarioExecutor final : public LocalScenarioExecutor {
  public:
   using LocalScenarioExecutor::LocalScenarioExecutor;
   TraverseCounters counters() const override { return counters_; }
+  void for_each(std::size_t count, const std::function<void(std::size_t)>& job) override {
+    for (std::size_t i = 0; i < count; ++i) job(i);
+  }
 
  private:
-  void run_all(const EdgeTraverser& traverser, std::span<const ScenarioEdgeTask> tasks,
-               std::span<double> arrivals) override {
-    for (const Run& run : runs_) fly(traverser, run, tasks, arrivals, counters_);
+  void run_all(std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
+    for (const Run& run : runs_) fly(run, tasks, arrivals, counters_);
   }
   TraverseCounters counters_;
 };
@@ -90,10 +105,19 @@ class ThreadScenarioExecutor final : public LocalScenarioExecutor {
     for (const TraverseCounters& c : per_thread_) total += c;
     return total;
   }
+  void for_each(std::size_t count, const std::function<void(std::size_t)>& job) override {
+    arena_.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, count, 1),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t i = range.begin(); i != range.end(); ++i) job(i);
+          },
+          tbb::simple_partitioner());
+    });
+  }
 
  private:
-  void run_all(const EdgeTraverser& traverser, std::span<const ScenarioEdgeTask> tasks,
-               std::span<double> arrivals) override {
+  void run_all(std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
     AUVPLAN_TSAN_BEGIN_ROUND();
     try {
       arena_.execute([&] {
@@ -102,7 +126,7 @@ class ThreadScenarioExecutor final : public LocalScenarioExecutor {
             [&](const tbb::blocked_range<std::size_t>& range) {
               AUVPLAN_TSAN_BEGIN_TASK();
               TraverseCounters& counters = per_thread_.local();
-              for (std::size_t i = range.begin(); i != range.end(); ++i) fly(traverser, runs_[i], tasks, arrivals, counters);
+              for (std::size_t i = range.begin(); i != range.end(); ++i) fly(runs_[i], tasks, arrivals, counters);
               AUVPLAN_TSAN_END_TASK();
             },
             tbb::simple_partitioner());

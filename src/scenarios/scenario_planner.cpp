@@ -41,6 +41,11 @@ class ChainGraph final : public SearchGraph {
 
 }  // namespace
 
+std::size_t scenario_lookahead(const ExecutorConfig& config) noexcept {
+  if (config.lookahead > 0) return static_cast<std::size_t>(config.lookahead);
+  return config.kind == ExecutorKind::serial ? 1 : default_scenario_lookahead;
+}
+
 Mission scenario_mission(const Mission& mission, std::size_t k) {
   if (!mission.scenarios || k >= mission.scenarios->scenarios.size()) {
     throw Error(ErrorCode::internal, "scenario_mission: no such scenario");
@@ -133,17 +138,6 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   options.profiles = profiles().size();
   options.max_labels_per_node = request.max_labels_per_node;
   options.progress = request.progress;
-  if (mission_.search.algorithm == SearchAlgorithm::astar) {
-    // As the plain search: the graph bound of bounds.hpp, per scenario.
-    options.lower_bounds.resize(grid.node_count() * K);
-    const double reach = grid.config().spacing * grid.config().sectors;
-    for (std::size_t k = 0; k < K; ++k) {
-      const SpeedTiles tiles(planners_[k]->field(), mission_.region, reach);
-      const std::vector<double> bound = graph_lower_bounds(grid, tiles, fastest_speed(mission_.vehicle));
-      for (NodeId v = 0; v < grid.node_count(); ++v) options.lower_bounds[static_cast<std::size_t>(v) * K + k] = bound[v];
-    }
-  }
-
   std::unique_ptr<ScenarioExecutor> own_executor;
   ScenarioExecutor* executor = request.executor;
   if (executor == nullptr) {
@@ -151,27 +145,73 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     executor = own_executor.get();
   }
   const TraverseCounters before = executor->counters();
+  options.lookahead = scenario_lookahead(executor->config());
+  // The single-scenario plans (incumbent, no-route check) on the same kind
+  // of executor: bit-identical to serial, and not a serial phase.
+  const auto plan_single = [&](std::size_t k, const PlanRequest& single_request) {
+    PlanRequest r = single_request;
+    std::unique_ptr<EdgeCostExecutor> single_executor;
+    if (executor->config().kind == ExecutorKind::threads) {
+      single_executor = make_local_executor(traverser(k), executor->config());
+      r.executor = single_executor.get();
+    }
+    return planners_[k]->plan(r);
+  };
+
+  if (mission_.search.algorithm == SearchAlgorithm::astar) {
+    // As the plain search: the graph bound of bounds.hpp, per scenario (each
+    // on its own, so spread over the workers).
+    options.lower_bounds.resize(grid.node_count() * K);
+    const double reach = grid.config().spacing * grid.config().sectors;
+    executor->for_each(K, [&](std::size_t k) {
+      const SpeedTiles tiles(planners_[k]->field(), mission_.region, reach);
+      const std::vector<double> bound = graph_lower_bounds(grid, tiles, fastest_speed(mission_.vehicle));
+      for (NodeId v = 0; v < grid.node_count(); ++v) options.lower_bounds[static_cast<std::size_t>(v) * K + k] = bound[v];
+    });
+  }
 
   std::vector<Vec2> positions(grid.node_count());
   for (NodeId v = 0; v < grid.node_count(); ++v) positions[v] = grid.position(v);
   executor->begin_search(positions);
 
   if (request.incumbent && K > 1) {
-    // The scenarios' own optima in turn, until one can be flown in all.
-    for (std::size_t j = 0; j < K && !(options.incumbent < infeasible_time); ++j) {
-      PlanRequest single;
-      single.depart_time = depart;
-      single.progress = request.progress;
-      single.start = start;
-      single.explain = false;
-      const PlanResult own = planners_[j]->plan(single);
-      if (own.status != SearchStatus::ok) break;  // then no robust route exists either
-      const std::vector<Vec2> route = route_positions(own);
-      std::vector<int> legs;
-      for (const Leg& leg : own.legs) legs.push_back(leg.profile);
-      std::vector<double> arrivals;
-      for (std::size_t k = 0; k < K; ++k) arrivals.push_back(simulate_route(traverser(k), route, legs, depart).back());
-      options.incumbent = objective_value(options.objective, weights_, arrivals);
+    // The scenarios' own optima in turn, until one can be flown in all. In
+    // parallel, as many at once as there are workers (each plan serial), the
+    // first in order that serves taken: the incumbent of the serial order.
+    const bool parallel = executor->config().kind == ExecutorKind::threads;
+    const std::size_t width = parallel ? static_cast<std::size_t>(std::max(1, executor->config().workers)) : 1;
+    std::vector<double> value(K, infeasible_time);
+    std::vector<char> cannot(K, 0);  // no own optimum: then no robust route exists either
+    bool stop = false;
+    for (std::size_t first = 0; first < K && !stop; first += width) {
+      const std::size_t count = std::min(width, K - first);
+      executor->for_each(count, [&](std::size_t i) {
+        const std::size_t j = first + i;
+        PlanRequest single;
+        single.depart_time = depart;
+        single.progress = width == 1 ? request.progress : nullptr;  // not told from several threads
+        single.start = start;
+        single.explain = false;
+        const PlanResult own = planners_[j]->plan(single);
+        if (own.status != SearchStatus::ok) {
+          cannot[j] = 1;
+          return;
+        }
+        const std::vector<Vec2> route = route_positions(own);
+        std::vector<int> legs;
+        for (const Leg& leg : own.legs) legs.push_back(leg.profile);
+        std::vector<double> arrivals;
+        for (std::size_t k = 0; k < K; ++k) arrivals.push_back(simulate_route(traverser(k), route, legs, depart).back());
+        value[j] = objective_value(options.objective, weights_, arrivals);
+      });
+      for (std::size_t j = first; j < first + count && !stop; ++j) {
+        if (cannot[j]) {
+          stop = true;
+        } else if (value[j] < infeasible_time) {
+          options.incumbent = value[j];
+          stop = true;
+        }
+      }
     }
   }
 
@@ -235,7 +275,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
       single.progress = request.progress;
       single.start = start;
       single.explain = false;
-      if (planners_[k]->plan(single).status != SearchStatus::ok) {
+      if (plan_single(k, single).status != SearchStatus::ok) {
         summary.no_route_scenario = mission_.scenarios->scenarios[k].name;
       }
     }
@@ -260,6 +300,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   result.stats.algorithm = std::string(to_string(mission_.search.algorithm)) + "-pareto";
   result.stats.executor = to_string(executor->config().kind);
   result.stats.workers = executor->config().kind == ExecutorKind::serial ? 1 : executor->config().workers;
+  result.stats.lookahead = static_cast<int>(options.lookahead);
   result.stats.search_seconds = search_seconds;
   result.stats.total_seconds = seconds_since(t_total);
   return result;
