@@ -1,6 +1,7 @@
 // auvplan: the command-line tool. Thin by design: it parses arguments, calls the
 // library and maps errors to exit codes (docs/cli.md).
 #include <algorithm>
+#include <functional>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -273,11 +274,31 @@ int run_plan_local(const Planner& planner, const PlanOptions& o, const ExecutorC
   return report_plan(planner, o, run.result, config, run.candidates, process_cpu_seconds());
 }
 
+// A mission with <scenarios> (defined below). `executor`: MPI's (on the
+// master), else null for a local one of `config`; `stop_workers` (MPI) stops
+// them and gives their CPU seconds before the report.
+int run_plan_scenarios(const ScenarioPlanner& planner, const PlanOptions& options, const ExecutorConfig& config,
+                       ScenarioExecutor* executor, const std::function<double()>& stop_workers);
+
 #ifdef AUVPLAN_HAVE_MPI
 int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, ExecutorConfig config) {
   MpiSession session(argc, argv);
   config.workers = session.size() - 1;
   try {
+    if (mission.scenarios) {
+      // Every rank builds every scenario; the workers fly what the master's
+      // robust search asks for.
+      const ScenarioPlanner planner(std::move(mission));
+      if (!session.is_master()) {
+        serve_mpi_scenario_worker(session, planner.traversers(), config);
+        return exit_code_ok;
+      }
+      std::unique_ptr<MpiScenarioExecutor> executor = make_mpi_scenario_executor(session, planner.traversers(), config);
+      return run_plan_scenarios(planner, o, config, executor.get(), [&] {
+        executor->shutdown();
+        return executor->worker_cpu_seconds();
+      });
+    }
     const Planner planner(std::move(mission));
     if (!session.is_master()) {
       serve_mpi_worker(session, planner, config);
@@ -309,14 +330,12 @@ int run_plan_mpi(int argc, char** argv, Mission mission, const PlanOptions& o, E
 #endif
 
 // A mission with <scenarios>: the robust route, or the best of a departure window.
-int run_plan_scenarios(Mission mission, const PlanOptions& options, const ExecutorConfig& config) {
-  if (config.level != ParallelLevel::expansion) {
-    throw InputError(std::string("--level ") + to_string(config.level) +
-                     ": missions with <scenarios> run at the expansion level");
-  }
+int run_plan_scenarios(const ScenarioPlanner& planner, const PlanOptions& options, const ExecutorConfig& config,
+                       ScenarioExecutor* executor, const std::function<double()>& stop_workers) {
   PlanOptions o = options;
-  if (!o.previous.empty()) o.previous_points = read_route_file(scenario_mission(mission, 0), o.previous).waypoints;
-  const ScenarioPlanner planner(std::move(mission));
+  if (!o.previous.empty()) {
+    o.previous_points = read_route_file(scenario_mission(planner.mission(), 0), o.previous).waypoints;
+  }
   // --from, --at and --previous as for one scenario (the first one's clock and frame).
   const PlanRequest single = base_request(planner.scenario(0), o);
   ScenarioRequest request;
@@ -324,6 +343,7 @@ int run_plan_scenarios(Mission mission, const PlanOptions& options, const Execut
   request.start = single.start;
   request.routes = single.routes;
   request.max_labels_per_node = static_cast<std::size_t>(o.max_labels);
+  request.executor = executor;
   PlanRun run = auvplan::run_plan_scenarios(planner, config, request, o.depart_window);
   if (!o.previous.empty()) {
     // Flying on along the rest, its profiles chosen for the objective: the
@@ -348,7 +368,9 @@ int run_plan_scenarios(Mission mission, const PlanOptions& options, const Execut
     }
     run.result.previous = rest;
   }
-  return report_plan(planner.scenario(0), o, run.result, config, run.candidates, process_cpu_seconds());
+  const double worker_cpu_seconds = stop_workers ? stop_workers() : 0.0;
+  return report_plan(planner.scenario(0), o, run.result, config, run.candidates,
+                     process_cpu_seconds() + worker_cpu_seconds);
 }
 
 int run_plan(int argc, char** argv, const PlanOptions& options) {
@@ -373,7 +395,19 @@ int run_plan(int argc, char** argv, const PlanOptions& options) {
     if (o.algorithm == "dijkstra") mission.search.algorithm = SearchAlgorithm::dijkstra;
     if (o.algorithm == "astar") mission.search.algorithm = SearchAlgorithm::astar;
     if (!o.refine.empty()) mission.search.refine = o.refine == "on";
-    return run_plan_scenarios(std::move(mission), o, executor_config(o));
+    const ExecutorConfig config = executor_config(o);
+    if (config.level != ParallelLevel::expansion) {
+      throw InputError(std::string("--level ") + to_string(config.level) +
+                       ": missions with <scenarios> run at the expansion level");
+    }
+    if (config.kind == ExecutorKind::mpi || config.kind == ExecutorKind::hybrid) {
+#ifdef AUVPLAN_HAVE_MPI
+      return run_plan_mpi(argc, argv, std::move(mission), o, config);
+#else
+      throw InputError("--executor mpi: this build has no MPI support (configure with AUVPLAN_WITH_MPI=ON)");
+#endif
+    }
+    return run_plan_scenarios(ScenarioPlanner(std::move(mission)), o, config, nullptr, {});
   }
   if (!o.previous.empty()) o.previous_points = read_route_file(mission, o.previous).waypoints;
   if (!o.current.empty()) {

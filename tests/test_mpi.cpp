@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -209,6 +210,33 @@ TEST_F(Mpi, AWorkerThatDiesEndsTheRun) {
   EXPECT_NE(r.code, 0) << describe(r);
   EXPECT_NE(r.code, 124) << "the run hung until the test's own timeout";
   EXPECT_TRUE(dir.entries().empty());
+}
+
+// Missions with <scenarios>: the robust search's flights on the workers (each
+// holding every scenario), the same route, times and labels as serial.
+TEST_F(Mpi, ScenarioMissionsGiveTheSerialRobustRouteBitForBit) {
+  const std::string scenarios = source_path("tests/data/scenarios/paper-coarse-k3.xml");
+  const CliRun serial_run = run_cli({"plan", scenarios, "--json", "--refine", "off"});
+  ASSERT_EQ(serial_run.code, 0) << describe(serial_run);
+  const nlohmann::json serial = nlohmann::json::parse(serial_run.out);
+  for (const auto& [ranks, extra] : std::vector<std::pair<int, std::vector<std::string>>>{
+           {3, {"--executor", "mpi"}}, {2, {"--executor", "hybrid", "--threads", "2", "--lookahead", "1"}}}) {
+    std::vector<std::string> args{"plan", scenarios, "--json", "--refine", "off"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun r = mpirun(ranks, args);
+    ASSERT_EQ(r.code, 0) << describe(r);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("stats").at("executor"), extra[1]);
+    EXPECT_EQ(j.at("status"), serial.at("status"));
+    EXPECT_EQ(j.at("legs"), serial.at("legs"));
+    EXPECT_EQ(j.at("objective"), serial.at("objective"));
+    EXPECT_EQ(j.at("scenarios"), serial.at("scenarios"));
+    EXPECT_EQ(j.at("stats").at("labels_created"), serial.at("stats").at("labels_created"));
+    EXPECT_EQ(j.at("stats").at("labels_expanded"), serial.at("stats").at("labels_expanded"));
+    if (extra[1] == "hybrid") {  // lookahead 1: the very same flights
+      EXPECT_EQ(j.at("stats").at("profile_evaluations"), serial.at("stats").at("profile_evaluations"));
+    }
+  }
 }
 
 TEST_F(Mpi, NoopStartsAndExits) {

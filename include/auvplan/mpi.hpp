@@ -14,6 +14,7 @@
 
 #include "auvplan/parallel.hpp"
 #include "auvplan/planner.hpp"
+#include "auvplan/scenarios.hpp"
 
 namespace auvplan {
 
@@ -62,6 +63,24 @@ class MpiExecutor : public EdgeCostExecutor {
 /// Worker side (ranks >= 1): serves tasks until the master says stop.
 void serve_mpi_worker(const MpiSession& session, const Planner& planner, const ExecutorConfig& config);
 
+/// The master's side for missions with <scenarios> (scenarios.hpp): the
+/// robust search's (edge, profile, scenario) flights dealt to the workers,
+/// which hold every scenario's traverser (serve_mpi_scenario_worker). The
+/// expansion level only; for_each runs on the master.
+class MpiScenarioExecutor : public ScenarioExecutor {
+ public:
+  /// Stops the workers and collects their CPU time. Idempotent; the destructor calls it.
+  virtual void shutdown() = 0;
+  /// CPU seconds of all worker ranks, known after shutdown().
+  [[nodiscard]] virtual double worker_cpu_seconds() const = 0;
+};
+/// Master side (rank 0); `traversers` one per scenario, all with the same profiles.
+[[nodiscard]] std::unique_ptr<MpiScenarioExecutor> make_mpi_scenario_executor(
+    const MpiSession& session, std::vector<const EdgeTraverser*> traversers, const ExecutorConfig& config);
+/// Worker side (ranks >= 1) for missions with <scenarios>: every scenario's
+/// traverser, in the master's order; serves flights until the master says stop.
+void serve_mpi_scenario_worker(const MpiSession& session, std::vector<const EdgeTraverser*> traversers,
+                               const ExecutorConfig& config);
 /// The paper's MPI-NOOP: starts, initialises MPI, and exits (launch overhead alone).
 int mpi_noop(int argc, char** argv);
 

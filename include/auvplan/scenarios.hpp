@@ -146,7 +146,8 @@ inline constexpr std::size_t default_scenario_lookahead = 4;
 /// 1 serially and default_scenario_lookahead in parallel.
 [[nodiscard]] std::size_t scenario_lookahead(const ExecutorConfig& config) noexcept;
 
-/// Serial and threads executors; mpi and hybrid are refused (InputError).
+/// Serial and threads executors; mpi and hybrid come from
+/// make_mpi_scenario_executor (auvplan/mpi.hpp; here: InputError).
 [[nodiscard]] std::unique_ptr<ScenarioExecutor> make_scenario_executor(std::vector<const EdgeTraverser*> traversers,
                                                                        const ExecutorConfig& config);
 

@@ -18,6 +18,7 @@ struct EdgeJob {
   Vec2 to;
   double depart = 0.0;
   double cutoff = infeasible_time;
+  std::uint32_t scenario = 0;  // whose traverser flies it (missions with <scenarios>; else 0)
 };
 
 /// A unit of work: profiles [first, first + count) of edge `edge`.

@@ -27,7 +27,7 @@ namespace {
 
 // Message tags. Payloads are arrays of doubles (counts stay below 2^53, so exact).
 enum Tag : int {
-  tag_task = 1,            // master -> worker: chunks, 8 doubles each (ax ay bx by t0 first count cutoff)
+  tag_task = 1,            // master -> worker: chunks, 9 doubles each (ax ay bx by t0 first count cutoff scenario)
   tag_result = 2,          // worker -> master: travel times of the chunks, then 2 counters
   tag_wake = 3,            // master -> worker: poll without sleeping (a parallel phase begins)
   tag_sleep = 4,           // master -> worker: sleep between polls (a serial phase begins)
@@ -38,7 +38,7 @@ enum Tag : int {
   tag_error = 9,           // worker -> master: an error message (chars)
 };
 
-constexpr int doubles_per_chunk = 8;
+constexpr int doubles_per_chunk = 9;
 
 // The oversubscribed master's sleep between probes (us), after a short spin.
 // Measured on the paper's mission at spacing 0.1 with 2 workers on 2 cores
@@ -137,8 +137,28 @@ class MpiMaster final : public MpiExecutor {
     return done(ticket);
   }
 
+  // Chunks of any scenario (EdgeJob::scenario), costed at once: the
+  // scenario executor's batches. times[e * P + p] for every chunk's profiles.
+  // Chunks go out in bundles of enough of them that each worker gets about
+  // 4 (a chunk may be one profile, too little to be worth a message).
+  void run_chunks(std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
+                  std::span<double> times) {
+    check_usable();
+    const std::size_t own_bundle = bundle_;
+    const std::size_t parts = 4 * static_cast<std::size_t>(config_.workers);
+    bundle_ = std::max(own_bundle, (chunks.size() + parts - 1) / parts);
+    try {
+      wait(enqueue(edges, chunks, times, {}, nullptr));
+    } catch (...) {
+      bundle_ = own_bundle;
+      throw;
+    }
+    bundle_ = own_bundle;
+    ++scenario_rounds_;
+  }
+
   TraverseCounters counters() const override { return counters_; }
-  std::uint64_t dispatch_rounds() const override { return splitter_.rounds() + submitted_ + mission_rounds_; }
+  std::uint64_t dispatch_rounds() const override { return splitter_.rounds() + submitted_ + mission_rounds_ + scenario_rounds_; }
   const ExecutorConfig& config() const override { return config_; }
   double worker_cpu_seconds() const override { return worker_cpu_; }
 
@@ -321,7 +341,7 @@ class MpiMaster final : public MpiExecutor {
       const parallel::EdgeJob& e = job.edges[c.edge];
       bundle.message.insert(bundle.message.end(), {e.from.x, e.from.y, e.to.x, e.to.y, e.depart,
                                                    static_cast<double>(c.first), static_cast<double>(c.count),
-                                                   e.cutoff});
+                                                   e.cutoff, static_cast<double>(e.scenario)});
     }
     // Non-blocking: a large bundle goes by rendezvous, and a blocking send
     // would deadlock against a worker that is sending a large result.
@@ -415,6 +435,7 @@ class MpiMaster final : public MpiExecutor {
   bool failed_ = false;
   double worker_cpu_ = 0.0;
   std::uint64_t mission_rounds_ = 0;
+  std::uint64_t scenario_rounds_ = 0;
   TraverseCounters counters_;
   parallel::BatchSplitter splitter_;
   std::uint64_t submitted_ = 0;
@@ -431,8 +452,11 @@ class MpiMaster final : public MpiExecutor {
 // One worker rank.
 class MpiWorker {
  public:
-  MpiWorker(const Planner& planner, const ExecutorConfig& config, int rank)
-      : planner_(planner), config_(config), rank_(rank),
+  // `planner`: the missions level's (null for <scenarios>); `traversers`:
+  // one per scenario (the planner's alone otherwise).
+  MpiWorker(const Planner* planner, std::vector<const EdgeTraverser*> traversers, const ExecutorConfig& config,
+            int rank)
+      : planner_(planner), traversers_(std::move(traversers)), config_(config), rank_(rank),
         sleeping_(config.idle.kind == IdlePolicy::Kind::sleep),
         arena_(std::max(1, config.threads_per_worker)) {}
 
@@ -507,11 +531,13 @@ class MpiWorker {
   }
 
   void compute_tasks() {
-    const EdgeTraverser& traverser = planner_.traverser();
     const std::size_t chunks = buffer_.size() / doubles_per_chunk;
     offsets_.assign(chunks + 1, 0);
     for (std::size_t i = 0; i < chunks; ++i) {
       offsets_[i + 1] = offsets_[i] + static_cast<std::size_t>(buffer_[i * doubles_per_chunk + 6]);
+      if (!(buffer_[i * doubles_per_chunk + 8] < static_cast<double>(traversers_.size()))) {
+        throw Error(ErrorCode::internal, "MPI worker: a task names a scenario this worker does not have");
+      }
     }
     result_.assign(offsets_[chunks] + 2, 0.0);
     TraverseCounters counters;
@@ -519,6 +545,7 @@ class MpiWorker {
       const double* d = &buffer_[i * doubles_per_chunk];
       const auto first = static_cast<std::size_t>(d[5]);
       const auto count = static_cast<std::size_t>(d[6]);
+      const EdgeTraverser& traverser = *traversers_[static_cast<std::size_t>(d[8])];
       traverser.travel_times({d[0], d[1]}, {d[2], d[3]}, d[4], first, {&result_[offsets_[i]], count}, c, d[7]);
     };
     for (std::size_t i = 0; i < chunks; ++i) count_task();
@@ -573,16 +600,18 @@ class MpiWorker {
 
   void plan_mission() {
     count_task();
+    if (planner_ == nullptr) throw Error(ErrorCode::internal, "MPI worker: no planner for the missions level");
     PlanRequest request;
     request.depart_time = buffer_.at(0);
     if (buffer_.at(1) != 0.0) request.start = Vec2{buffer_.at(2), buffer_.at(3)};
-    const PlanResult r = planner_.plan(request);
+    const PlanResult r = planner_->plan(request);
     send_doubles({r.depart_time, r.status == SearchStatus::ok ? 0.0 : 1.0, r.travel_time,
                   static_cast<double>(r.stats.profile_evaluations), static_cast<double>(r.stats.integration_steps)},
                  0, tag_mission_result);
   }
 
-  const Planner& planner_;
+  const Planner* planner_;
+  std::vector<const EdgeTraverser*> traversers_;
   ExecutorConfig config_;
   int rank_;
   bool sleeping_;
@@ -597,6 +626,83 @@ class MpiWorker {
   };
   std::deque<Outgoing> outgoing_;
   std::vector<std::vector<double>> spare_results_;
+};
+
+// The scenario executor over MPI (missions with <scenarios>): the robust
+// search's batches, cut into runs of consecutive profiles of one edge in one
+// scenario (as the local scenario executors do; a pair's time does not depend
+// on its run), flown by the workers, each holding every scenario's traverser.
+class MpiScenarioMaster final : public MpiScenarioExecutor {
+ public:
+  MpiScenarioMaster(std::vector<const EdgeTraverser*> traversers, const ExecutorConfig& config, int ranks,
+                    bool oversubscribed)
+      : traversers_(std::move(traversers)), master_(*traversers_.front(), config, ranks, oversubscribed) {}
+
+  void begin_search(std::span<const Vec2> positions) override {
+    nodes_.positions.assign(positions.begin(), positions.end());
+    master_.begin_search(nodes_);
+  }
+  TraverseCounters counters() const override { return master_.counters(); }
+  const ExecutorConfig& config() const override { return master_.config(); }
+  void for_each(std::size_t count, const std::function<void(std::size_t)>& job) override {
+    for (std::size_t i = 0; i < count; ++i) job(i);  // on the master: the workers serve flights only
+  }
+  void shutdown() override { master_.shutdown(); }
+  double worker_cpu_seconds() const override { return master_.worker_cpu_seconds(); }
+
+  void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
+    scenarios_.assign(tasks.size(), static_cast<std::uint32_t>(scenario));
+    evaluate_mixed(scenarios_, tasks, arrivals);
+  }
+  void evaluate_mixed(std::span<const std::uint32_t> scenarios, std::span<const ScenarioEdgeTask> tasks,
+                      std::span<double> arrivals) override {
+    const std::size_t P = traversers_.front()->profile_count();
+    edges_.clear();
+    chunks_.clear();
+    first_task_.clear();
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const ScenarioEdgeTask& t = tasks[i];
+      if (scenarios[i] >= traversers_.size()) throw Error(ErrorCode::internal, "scenario executor: no such scenario");
+      if (t.from >= nodes_.positions.size() || t.to >= nodes_.positions.size()) {
+        throw Error(ErrorCode::internal, "scenario executor: begin_search was not called for this graph");
+      }
+      if (!chunks_.empty()) {
+        parallel::ProfileChunk& last = chunks_.back();
+        const ScenarioEdgeTask& p = tasks[i - 1];
+        if (edges_.back().scenario == scenarios[i] && p.from == t.from && p.to == t.to && p.depart == t.depart &&
+            p.cutoff == t.cutoff && p.profile + 1 == t.profile) {
+          ++last.count;
+          continue;
+        }
+      }
+      edges_.push_back({nodes_.positions[t.from], nodes_.positions[t.to], t.depart, t.cutoff, scenarios[i]});
+      chunks_.push_back({static_cast<std::uint32_t>(edges_.size() - 1), t.profile, 1});
+      first_task_.push_back(i);
+    }
+    times_.assign(edges_.size() * P, infeasible_time);
+    master_.run_chunks(edges_, chunks_, times_);
+    for (std::size_t e = 0; e < chunks_.size(); ++e) {
+      const parallel::ProfileChunk& c = chunks_[e];
+      for (std::uint32_t j = 0; j < c.count; ++j) {
+        const std::size_t i = first_task_[e] + j;
+        arrivals[i] = tasks[i].depart + times_[e * P + c.first + j];  // as the local executors
+      }
+    }
+  }
+
+ private:
+  struct Positions final : NodePositions {
+    std::vector<Vec2> positions;
+    Vec2 position(NodeId id) const override { return positions[id]; }
+  };
+  std::vector<const EdgeTraverser*> traversers_;
+  MpiMaster master_;
+  Positions nodes_;
+  std::vector<std::uint32_t> scenarios_;
+  std::vector<parallel::EdgeJob> edges_;
+  std::vector<parallel::ProfileChunk> chunks_;
+  std::vector<std::size_t> first_task_;
+  std::vector<double> times_;
 };
 
 }  // namespace
@@ -629,13 +735,27 @@ std::unique_ptr<MpiExecutor> make_mpi_executor(const MpiSession& session, const 
 }
 
 void serve_mpi_worker(const MpiSession& session, const Planner& planner, const ExecutorConfig& config) {
-  MpiWorker worker(planner, config, session.rank());
+  MpiWorker worker(&planner, {&planner.traverser()}, config, session.rank());
   worker.serve();
 }
 
 int mpi_noop(int argc, char** argv) {
   MpiSession session(argc, argv);
   return 0;
+}
+
+std::unique_ptr<MpiScenarioExecutor> make_mpi_scenario_executor(const MpiSession& session,
+                                                               std::vector<const EdgeTraverser*> traversers,
+                                                               const ExecutorConfig& config) {
+  if (!session.is_master()) throw Error(ErrorCode::internal, "make_mpi_scenario_executor: only rank 0 is the master");
+  if (traversers.empty()) throw Error(ErrorCode::internal, "scenario executor: no scenario");
+  return std::make_unique<MpiScenarioMaster>(std::move(traversers), config, session.size(), session.oversubscribed());
+}
+
+void serve_mpi_scenario_worker(const MpiSession& session, std::vector<const EdgeTraverser*> traversers,
+                               const ExecutorConfig& config) {
+  MpiWorker worker(nullptr, std::move(traversers), config, session.rank());
+  worker.serve();
 }
 
 }  // namespace auvplan

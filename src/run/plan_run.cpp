@@ -125,9 +125,13 @@ PlanRun run_plan_scenarios(const ScenarioPlanner& planner, const ExecutorConfig&
     throw InputError(std::string("--level ") + to_string(config.level) +
                      ": missions with <scenarios> run at the expansion level");
   }
-  const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(planner.traversers(), config);
+  // The request's executor (MPI's, made by the caller), else a local one of config.
+  std::unique_ptr<ScenarioExecutor> own;
   ScenarioRequest request = base;
-  request.executor = executor.get();
+  if (request.executor == nullptr) {
+    own = make_scenario_executor(planner.traversers(), config);
+    request.executor = own.get();
+  }
   PlanRun run;
   if (depart_window.empty()) {
     run.result = planner.plan(request);

@@ -162,7 +162,8 @@ std::unique_ptr<ScenarioExecutor> make_scenario_executor(std::vector<const EdgeT
       break;
   }
   throw InputError(std::string("--executor ") + to_string(config.kind) +
-                   ": missions with <scenarios> run on the serial or threads executor");
+                   ": the scenario executor of MPI comes from make_mpi_scenario_executor (auvplan/mpi.hpp), "
+                   "on rank 0 under mpirun");
 }
 
 }  // namespace auvplan
