@@ -407,6 +407,43 @@ TEST(FieldSpeedBound, MeanderingJetBoundIsNeverExceeded) {
   }
 }
 
+// The band bound for a surface-layer weight (and its per-component form):
+// never exceeded by band means of that weight (sampled on the jet's core and around it), no larger than the
+// field's bound, equal to it at weight 1, and free of the wind at weight 0.
+TEST(FieldSpeedBound, MeanderingJetBandBoundIsNeverExceeded) {
+  const std::uint64_t seed = auvplan::testing::test_seed();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937_64 rng(seed + 11);
+  const auvplan::Region region{0.0, 10.0, -4.0, 4.0};
+  for (int set = 0; set < 10; ++set) {
+    const MeanderingJetParameters p = set == 0 ? MeanderingJetParameters{} : random_jet_parameters(rng);
+    const MeanderingJetField jet(p);
+    EXPECT_EQ(jet.speed_bound_weighted(region, 1.0), jet.speed_bound(region)) << "set " << set;
+    MeanderingJetParameters still = p;
+    still.W0 = 0.0;
+    EXPECT_EQ(jet.speed_bound_weighted(region, 0.0), MeanderingJetField(still).speed_bound(region)) << "set " << set;
+    std::uniform_real_distribution<double> ux(0.0, 10.0), ueta(-3.0, 3.0), uy(-4.0, 4.0), ut(0.0, 100.0),
+        uw(0.0, 1.0);
+    for (int i = 0; i < 5000; ++i) {
+      const double weight = i % 4 == 0 ? 0.0 : uw(rng);
+      const double x = ux(rng);
+      const double t = ut(rng);
+      const double B = jet.meander_amplitude(t);
+      const double xi = p.k * (x - p.c * t);
+      const double D = std::sqrt(1.0 + std::pow(p.k * B * std::sin(xi), 2));
+      const double y = i % 2 == 0 ? uy(rng) : B * std::cos(xi) + D * ueta(rng);
+      const double bound = jet.speed_bound_weighted(region, weight);
+      const auvplan::Vec2 c = jet.band_mean_weighted(x, y, t, weight);
+      ASSERT_LE(bound, jet.speed_bound(region));
+      ASSERT_GE(bound, auvplan::norm(c))
+          << "set " << set << " weight " << weight << " at (" << x << ", " << y << ", " << t << ")";
+      const auvplan::Vec2 components = jet.component_bounds(region, weight);
+      ASSERT_GE(components.x, std::abs(c.x));
+      ASSERT_GE(components.y, std::abs(c.y));
+    }
+  }
+}
+
 TEST(FieldSpeedBound, UniformAndShearBoundsAreTrueBounds) {
   const std::uint64_t seed = auvplan::testing::test_seed();
   SCOPED_TRACE("seed " + std::to_string(seed));

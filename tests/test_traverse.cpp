@@ -688,7 +688,7 @@ TEST(EdgeTraverser, CutoffNeverChangesReturnedTimes) {
           << "edge " << edge << " profile " << p;
       const Timed below = timed(tr, a, b, t0, p, t0 + 0.5 * T);
       EXPECT_EQ(below.time, kInf) << "edge " << edge << " profile " << p;
-      EXPECT_GE(below.steps, 1u);
+      // No step at all when even the edge's least arrival misses the cut-off.
       EXPECT_LE(below.steps, full[p].steps);
       full_steps += full[p].steps;
       cut_steps += below.steps;

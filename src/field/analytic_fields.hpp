@@ -90,7 +90,19 @@ class MeanderingJetField final : public CurrentField {
     return band_mean_weighted(x, y, t, surface_layer_band_weight(z_top, z_bottom, p_.z_surface));
   }
 
-  double speed_bound(const Region& region) const override {
+  double speed_bound(const Region& region) const override { return speed_bound_weighted(region, 1.0); }
+
+  /// speed_bound for the band means of a band of surface-layer weight
+  /// `weight` in [0, 1] (band_mean_weighted): the wind adds at most
+  /// |W0| * weight, so a deep band's current is bounded by the jet's alone.
+  [[nodiscard]] double speed_bound_weighted(const Region& region, double weight) const noexcept {
+    const Vec2 c = component_bounds(region, weight);
+    return std::hypot(c.x, c.y);
+  }
+
+  /// Bounds on |u| and |v| of the band means of weight `weight` in `region`:
+  /// the current along a unit direction e is at most |e.x| u + |e.y| v.
+  [[nodiscard]] Vec2 component_bounds(const Region& region, double weight) const noexcept {
     // |u_jet| = sech^2(eta)/D <= sech^2(eta). For v: |sech^2 * kB sin/D| < sech^2
     // and |k^3 B^2 sin cos / D^2| <= k^2 |B| / 2, times |sech^2(eta) eta|, which
     // is at most 0.4478 < 0.45 (at |eta| = 0.772) and falls beyond. Away from
@@ -103,9 +115,9 @@ class MeanderingJetField final : public CurrentField {
     const double sech2 = std::isfinite(c) ? 1.0 / (c * c) : 0.0;
     const double eta_sech2 = eta_min <= 0.78 ? 0.45 : eta_min * sech2;
     constexpr double margin = 1.0 + 1e-12;  // rounding of the terms above
-    const double u_max = margin * sech2 + std::abs(p_.W0);
+    const double u_max = margin * sech2 + std::abs(p_.W0) * std::min(std::abs(weight), 1.0);
     const double v_max = margin * (sech2 + eta_sech2 * p_.k * p_.k * b_max / 2.0);
-    return std::hypot(u_max, v_max);
+    return {u_max, v_max};
   }
 
   DepthRange depth_range() const override { return {0.0, p_.depth_max}; }

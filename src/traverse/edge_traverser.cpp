@@ -154,8 +154,8 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   // final one is the travel time itself, bar a numerical error of 1 %), so a
   // result still compares exactly with any other cut-off.
   double current_bound = 0.0;
+  const Region box{std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)};
   {
-    const Region box{std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)};
     if constexpr (std::is_same_v<Field, field::NetcdfField>) {
       current_bound = field.speed_bound_near(box);
     } else {
@@ -236,7 +236,15 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       const GroundSpeed g = ground_speed(c, e, V);
       return g.feasible ? 1.0 / g.value : 0.0;
     };
-    const double least_pace = 0.99 / (V + current_bound);
+    // The ground speed is at most V + the current along the edge. On the jet
+    // that is bounded per component (|e.x| u_max + |e.y| v_max <= |c|_max),
+    // and a deep band's components miss the wind.
+    double band_bound = current_bound;
+    if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
+      const Vec2 c = field.component_bounds(box, signature.first);
+      band_bound = std::min(current_bound, std::abs(e.x) * c.x + std::abs(e.y) * c.y);
+    }
+    const double least_pace = 0.99 / (V + band_bound);
     double s = 0.0;
     double t = t0;
     double least = length * least_pace;  // the largest "least arrival" so far, as elapsed time
