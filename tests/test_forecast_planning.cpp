@@ -692,6 +692,42 @@ TEST(LofotenForecast, BottomMarginHoldsAllAlongEachLeg) {
   }
 }
 
+// The refined robust route keeps to the water and off the bottom in every
+// scenario, as a single-scenario route does (regression: the robust
+// refinement once checked its legs for land only at the traverser's samples).
+TEST(LofotenForecast, RefinedRobustRouteStaysInTheWaterAndOffTheBottom) {
+  const Scratch dir("lofoten_robust");
+  const std::string current = "model=\"netcdf\"><file path=\"" + nordic_file + "\"/></current>\n";
+  write_text(dir.file("k2.xml"),
+             "<mission name=\"lofoten-two-days\">\n"
+             "  <region lon_min=\"12.7\" lon_max=\"13.9\" lat_min=\"66.8\" lat_max=\"67.35\"/>\n"
+             "  <start lon=\"13.45\" lat=\"66.95\" time=\"2016-02-02T12:00:00Z\"/>\n"
+             "  <goal lon=\"13.0\" lat=\"67.2\"/>\n"
+             "  <grid sectors=\"3\" spacing=\"8000\"/>\n"
+             "  <vehicle speed=\"0.35\" bottom_margin=\"10\"/>\n"
+             "  <dive_profiles z_min=\"0\" z_max=\"200\" z_climb_to_max=\"40\" z_min_range=\"50\"\n"
+             "                 n_climb_to_levels=\"4\" n_dive_to_levels=\"6\"/>\n"
+             "  <scenarios objective=\"worst\">\n"
+             "    <current name=\"day-1\" record=\"0\" " + current +
+             "    <current name=\"day-2\" record=\"1\" " + current +
+             "  </scenarios>\n"
+             "</mission>\n");
+  const Mission m = auvplan::read_mission(dir.file("k2.xml"));
+  const PlanResult r = auvplan::ScenarioPlanner(m).plan();
+  ASSERT_EQ(r.status, SearchStatus::ok);
+  ASSERT_FALSE(r.legs.empty());
+  EXPECT_LT(r.travel_time, r.graph_travel_time);  // the route was refined
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Planner one(auvplan::scenario_mission(m, k));
+    for (std::size_t i = 0; i < r.legs.size(); ++i) {
+      const LegClearance c = leg_clearance(one.field(), r.legs[i]);
+      EXPECT_TRUE(c.in_water) << "scenario " << k << ", leg " << i << " crosses land";
+      EXPECT_LE(r.legs[i].dive_to, c.shallowest - m.vehicle.bottom_margin + 1e-6)
+          << "scenario " << k << ", leg " << i << ": " << c.shallowest << " m of water at " << c.at;
+    }
+  }
+}
+
 TEST(LofotenForecast, StartOnLandAndGoalOutsideTheDataNameTheMissionAndThePoint) {
   const Scratch dir("lofoten_land");
   const LofotenSpec spec;

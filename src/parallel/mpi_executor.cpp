@@ -534,10 +534,18 @@ class MpiWorker {
     const std::size_t chunks = buffer_.size() / doubles_per_chunk;
     offsets_.assign(chunks + 1, 0);
     for (std::size_t i = 0; i < chunks; ++i) {
-      offsets_[i + 1] = offsets_[i] + static_cast<std::size_t>(buffer_[i * doubles_per_chunk + 6]);
-      if (!(buffer_[i * doubles_per_chunk + 8] < static_cast<double>(traversers_.size()))) {
+      const double* d = &buffer_[i * doubles_per_chunk];
+      // Checked before any cast: a negative or fractional double cast to an
+      // index is undefined, and a profile range past the end would overrun.
+      if (!(d[8] >= 0.0 && d[8] < static_cast<double>(traversers_.size()) && d[8] == std::floor(d[8]))) {
         throw Error(ErrorCode::internal, "MPI worker: a task names a scenario this worker does not have");
       }
+      const double profiles = static_cast<double>(traversers_[static_cast<std::size_t>(d[8])]->profile_count());
+      if (!(d[5] >= 0.0 && d[6] >= 0.0 && d[5] == std::floor(d[5]) && d[6] == std::floor(d[6]) &&
+            d[5] + d[6] <= profiles)) {
+        throw Error(ErrorCode::internal, "MPI worker: a task's profile range is outside the profiles");
+      }
+      offsets_[i + 1] = offsets_[i] + static_cast<std::size_t>(d[6]);
     }
     result_.assign(offsets_[chunks] + 2, 0.0);
     TraverseCounters counters;

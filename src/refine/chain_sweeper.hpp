@@ -55,6 +55,10 @@ struct ChainLeg {
 /// The longest leg of a polyline (length units).
 double longest_leg(std::span<const Vec2> points);
 
+/// Every point of a -> b at most `step` apart (length units), and at least
+/// `points` of them, is admissible (a and b are taken to be).
+bool segment_admissible(const WaypointCheck& admissible, Vec2 a, Vec2 b, double step, double points = 1.0);
+
 /// Splits every leg longer than `leg` into equal parts no longer than it,
 /// where the new points are admissible. `parent`, when given, gets the index
 /// of the old leg each new leg is part of.

@@ -16,6 +16,16 @@ double longest_leg(std::span<const Vec2> points) {
   return longest;
 }
 
+bool segment_admissible(const WaypointCheck& admissible, Vec2 a, Vec2 b, double step, double points) {
+  const double parts = std::max(points, std::ceil(norm(b - a) / step));
+  if (!(parts < 1e6)) return false;
+  const auto n = static_cast<int>(parts);
+  for (int k = 1; k < n; ++k) {
+    if (!admissible(a + (static_cast<double>(k) / n) * (b - a))) return false;
+  }
+  return true;
+}
+
 std::vector<Vec2> split_legs(std::span<const Vec2> points, double leg, const WaypointCheck& admissible,
                              std::vector<std::size_t>* parent) {
   std::vector<Vec2> out{points.front()};
@@ -130,13 +140,7 @@ class Coster {
   // at least `points` of them, is admissible (a and b are).
   bool in_water(Vec2 a, Vec2 b, double step = 0.0, double points = 1.0) const {
     if (admissible_ == nullptr || !(land_step_ > 0.0)) return true;
-    const double parts = std::max(points, std::ceil(norm(b - a) / (step > 0.0 ? step : land_step_)));
-    if (!(parts < 1e6)) return false;
-    const auto n = static_cast<int>(parts);
-    for (int k = 1; k < n; ++k) {
-      if (!(*admissible_)(a + (static_cast<double>(k) / n) * (b - a))) return false;
-    }
-    return true;
+    return refine_detail::segment_admissible(*admissible_, a, b, step > 0.0 ? step : land_step_, points);
   }
 
  private:

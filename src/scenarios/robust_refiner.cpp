@@ -21,8 +21,20 @@ class ScenarioOceans {
   using State = std::vector<double>;
 
   ScenarioOceans(std::span<const EdgeTraverser* const> traversers, ScenarioObjective objective,
-                 std::span<const double> weights, const std::vector<int>& profiles)
-      : traversers_(traversers), objective_(objective), weights_(weights), profiles_(profiles) {}
+                 std::span<const double> weights, const std::vector<int>& profiles, const WaypointCheck& admissible,
+                 double land_step)
+      : traversers_(traversers),
+        objective_(objective),
+        weights_(weights),
+        profiles_(profiles),
+        admissible_(admissible),
+        land_step_(land_step) {}
+
+  // As the single-scenario refinement checks its legs (RefineSettings::land_step).
+  [[nodiscard]] bool in_water(Vec2 a, Vec2 b, double step, double points = 1.0) const {
+    return !(land_step_ > 0.0) || refine_detail::segment_admissible(admissible_, a, b, step, points);
+  }
+  [[nodiscard]] double land_step() const { return land_step_; }
 
   // A waypoint's arrivals are judged by the objective of the arrivals at the
   // goal they would give if every scenario's remaining time stayed what it
@@ -40,7 +52,7 @@ class ScenarioOceans {
     out.assign(legs.size(), State(K, infeasible_time));
     for (std::size_t i = 0; i < legs.size(); ++i) {
       const ChainLeg<State>& leg = legs[i];
-      if (!leg.fly || leg.from == leg.to) continue;
+      if (!leg.fly || leg.from == leg.to || !in_water(leg.from, leg.to, land_step_)) continue;
       const auto profile = static_cast<std::size_t>(profiles_[leg.leg]);
       for (std::size_t k = 0; k < K; ++k) {
         const double t = leg.depart[k];
@@ -76,6 +88,8 @@ class ScenarioOceans {
   ScenarioObjective objective_;
   std::span<const double> weights_;
   const std::vector<int>& profiles_;
+  const WaypointCheck& admissible_;
+  double land_step_;
   std::vector<double> remaining_;
   mutable std::vector<double> estimate_;
   TraverseCounters counters_;
@@ -128,7 +142,7 @@ RobustRoute refine_robust_route(const RobustRoute& start, std::span<const EdgeTr
   RobustRefineStats& st = stats ? *stats : local;
   st = RobustRefineStats{};
   std::vector<int> profiles = start.profiles;  // the model flies these; kept in step with `route`
-  ScenarioOceans oceans(traversers, objective, weights, profiles);
+  ScenarioOceans oceans(traversers, objective, weights, profiles, admissible, settings.land_step);
   ChainSweeper<ScenarioOceans> sweeper(admissible, settings, oceans, nullptr);
   RobustRoute route = start;
   if (!(objective_at_goal(route, oceans, K) < infeasible_time) || route.points.size() < 2) return route;
@@ -163,6 +177,12 @@ RobustRoute refine_robust_route(const RobustRoute& start, std::span<const EdgeTr
   }
   st.flights = oceans.evaluations();
   st.sweeps = sweeper.sweeps;
+  // The final land check, as the single-scenario refinement's: 32 times as
+  // fine as the legs' and at 256 points of every leg at least; a route that
+  // fails it gives way to the starting route (the search's own).
+  for (std::size_t i = 0; i + 1 < route.points.size(); ++i) {
+    if (!oceans.in_water(route.points[i], route.points[i + 1], settings.land_step / 32.0, 256.0)) return start;
+  }
   return route;
 }
 

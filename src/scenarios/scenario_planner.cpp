@@ -368,6 +368,11 @@ RobustRoute ScenarioPlanner::refine(const RobustRoute& graph, double depart, Pla
   settings.leg_length = std::max(0.25 * mission_.grid.spacing, norm(mission_.goal - start) / 64.0);
   settings.max_evaluations = 40000 * K;
   const std::vector<const EdgeTraverser*> all = traversers();
+  // Half the finest land sampling of the scenarios' fields (Planner::refine).
+  for (const EdgeTraverser* t : all) {
+    const double step = t->field().land_sampling_step() / 2.0;
+    if (step > 0.0 && (settings.land_step == 0.0 || step < settings.land_step)) settings.land_step = step;
+  }
   RobustRefineStats refine_stats;
   RobustRoute refined = refine_robust_route(graph, all, mission_.scenarios->objective, weights_, admissible, settings,
                                             choose, &refine_stats);
