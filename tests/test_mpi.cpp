@@ -220,7 +220,9 @@ TEST_F(Mpi, ScenarioMissionsGiveTheSerialRobustRouteBitForBit) {
   ASSERT_EQ(serial_run.code, 0) << describe(serial_run);
   const nlohmann::json serial = nlohmann::json::parse(serial_run.out);
   for (const auto& [ranks, extra] : std::vector<std::pair<int, std::vector<std::string>>>{
-           {3, {"--executor", "mpi"}}, {2, {"--executor", "hybrid", "--threads", "2", "--lookahead", "1"}}}) {
+           {3, {"--executor", "mpi"}},
+           {2, {"--executor", "hybrid", "--threads", "2", "--lookahead", "1"}},
+           {3, {"--executor", "mpi", "--idle", "sleep:2"}}}) {  // workers sleep between plans
     std::vector<std::string> args{"plan", scenarios, "--json", "--refine", "off"};
     args.insert(args.end(), extra.begin(), extra.end());
     const CliRun r = mpirun(ranks, args);

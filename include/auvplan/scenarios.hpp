@@ -132,6 +132,8 @@ class ScenarioExecutor : public ScenarioCostBatch {
  public:
   /// Tasks name nodes at these positions (length units) until the next call.
   virtual void begin_search(std::span<const Vec2> positions) = 0;
+  /// The search is over: executors whose workers can sleep let them.
+  virtual void end_search() {}
   [[nodiscard]] virtual TraverseCounters counters() const = 0;
   [[nodiscard]] virtual const ExecutorConfig& config() const = 0;
   /// Runs job(0) ... job(count - 1), independent of each other, on the

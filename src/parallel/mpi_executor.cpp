@@ -650,6 +650,8 @@ class MpiScenarioMaster final : public MpiScenarioExecutor {
     nodes_.positions.assign(positions.begin(), positions.end());
     master_.begin_search(nodes_);
   }
+  // Idle workers sleep through the master-only phases (refinement, reporting).
+  void end_search() override { master_.end_search(); }
   TraverseCounters counters() const override { return master_.counters(); }
   const ExecutorConfig& config() const override { return master_.config(); }
   void for_each(std::size_t count, const std::function<void(std::size_t)>& job) override {

@@ -218,6 +218,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   const std::vector<double> departs(K, depart);
   const auto t_search = std::chrono::steady_clock::now();
   const RobustSearchOutcome found = robust_search(grid, grid.start(), grid.goal(), departs, *executor, options);
+  executor->end_search();
   const double search_seconds = seconds_since(t_search);
 
   std::optional<RobustRoute> route;
