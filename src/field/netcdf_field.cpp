@@ -349,13 +349,6 @@ Vec2 NetcdfField::column_mean(std::size_t column, double z_top, double z_bottom)
 }
 
 template <class ColumnValue>
-Vec2 NetcdfField::interpolate(double x, double y, double t, ColumnValue&& column_value_at) const noexcept {
-  Stencil st;
-  if (!stencil(x, y, st)) return Vec2{nan, nan};
-  return interpolate_at(st, t, column_value_at);
-}
-
-template <class ColumnValue>
 Vec2 NetcdfField::interpolate_at(const Stencil& st, double t, ColumnValue&& column_value_at) const noexcept {
   constexpr Vec2 none{nan, nan};
   std::size_t r0 = 0;
@@ -380,22 +373,15 @@ Vec2 NetcdfField::interpolate_at(const Stencil& st, double t, ColumnValue&& colu
 }
 
 Vec2 NetcdfField::evaluate(double x, double y, double z_top, double z_bottom, double t, bool point) const noexcept {
-  if (z_bottom < z_top) std::swap(z_top, z_bottom);
-  if (!point && !(z_bottom - z_top > 1e-6)) {
-    point = true;
-    z_top = 0.5 * (z_top + z_bottom);
-  }
-  if (std::isnan(z_top) || std::isnan(z_bottom)) return Vec2{nan, nan};
-  return interpolate(x, y, t, [&](std::size_t column) {
-    return point ? column_value(column, z_top) : column_mean(column, z_top, z_bottom);
-  });
+  Stencil st;
+  if (!stencil(x, y, st)) return Vec2{nan, nan};
+  return evaluate_at(st, z_top, z_bottom, t, point);
 }
 
-Vec2 NetcdfField::band_mean(const Stencil& where, double z_top, double z_bottom, double t) const noexcept {
-  // evaluate() at a located point.
-  bool point = false;
+Vec2 NetcdfField::evaluate_at(const Stencil& where, double z_top, double z_bottom, double t,
+                              bool point) const noexcept {
   if (z_bottom < z_top) std::swap(z_top, z_bottom);
-  if (!(z_bottom - z_top > 1e-6)) {
+  if (!point && !(z_bottom - z_top > 1e-6)) {
     point = true;
     z_top = 0.5 * (z_top + z_bottom);
   }
@@ -403,6 +389,10 @@ Vec2 NetcdfField::band_mean(const Stencil& where, double z_top, double z_bottom,
   return interpolate_at(where, t, [&](std::size_t column) {
     return point ? column_value(column, z_top) : column_mean(column, z_top, z_bottom);
   });
+}
+
+Vec2 NetcdfField::band_mean(const Stencil& where, double z_top, double z_bottom, double t) const noexcept {
+  return evaluate_at(where, z_top, z_bottom, t, false);
 }
 
 Vec2 NetcdfField::band_mean(const Stencil& where, double z_top, double z_bottom, double t,
@@ -439,7 +429,9 @@ std::vector<Vec2> NetcdfField::column_band_means(double z_top, double z_bottom) 
 
 Vec2 NetcdfField::band_mean_tabulated(double x, double y, double t, const Vec2* table) const noexcept {
   // evaluate() with column_mean replaced by the table.
-  return interpolate(x, y, t, [table](std::size_t column) { return table[column]; });
+  Stencil st;
+  if (!stencil(x, y, st)) return Vec2{nan, nan};
+  return band_mean_tabulated(st, t, table);
 }
 
 Vec2 NetcdfField::velocity(double x, double y, double z, double t) const { return evaluate(x, y, z, z, t, true); }
@@ -469,23 +461,27 @@ double NetcdfField::min_water_depth_near(double x, double y) const {
   return st.n > 0 ? h : 0.0;
 }
 
+double NetcdfField::cell_speed_bound(std::size_t c, const Region& region) const noexcept {
+  const std::uint8_t bits = cell_wet_[c];
+  const CellBox& box = cell_box_[c];
+  if (bits == 0 || box.x_max < region.x_min || box.x_min > region.x_max || box.y_max < region.y_min ||
+      box.y_min > region.y_max)
+    return 0.0;
+  const std::size_t ncx = ni_ - 1;
+  const std::size_t ci = c % ncx;
+  const std::size_t cj = c / ncx;
+  const std::size_t nodes[4] = {cj * ni_ + ci, cj * ni_ + ci + 1, (cj + 1) * ni_ + ci, (cj + 1) * ni_ + ci + 1};
+  double bound = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    if (bits & (1u << k)) bound = std::max(bound, node_speed_[nodes[k]]);
+  }
+  return bound;
+}
+
 double NetcdfField::speed_bound(const Region& region) const {
   double bound = 0.0;
   if (ni_ < 2 || nj_ < 2) return bound;
-  const std::size_t ncx = ni_ - 1;
-  for (std::size_t c = 0; c < cell_box_.size(); ++c) {
-    const std::uint8_t bits = cell_wet_[c];
-    if (bits == 0) continue;
-    const CellBox& b = cell_box_[c];
-    if (b.x_max < region.x_min || b.x_min > region.x_max || b.y_max < region.y_min || b.y_min > region.y_max)
-      continue;
-    const std::size_t ci = c % ncx;
-    const std::size_t cj = c / ncx;
-    const std::size_t nodes[4] = {cj * ni_ + ci, cj * ni_ + ci + 1, (cj + 1) * ni_ + ci, (cj + 1) * ni_ + ci + 1};
-    for (int k = 0; k < 4; ++k) {
-      if (bits & (1u << k)) bound = std::max(bound, node_speed_[nodes[k]]);
-    }
-  }
+  for (std::size_t c = 0; c < cell_box_.size(); ++c) bound = std::max(bound, cell_speed_bound(c, region));
   return bound;
 }
 
@@ -501,23 +497,11 @@ double NetcdfField::speed_bound_near(const Region& region) const noexcept {
   if (!(fx1 >= 0.0 && fy1 >= 0.0 && fx0 < nx && fy0 < ny)) return bound;  // no located point there
   const auto index = [](double f, double n) { return static_cast<std::size_t>(std::clamp(std::floor(f), 0.0, n - 1.0)); };
   const std::size_t bx0 = index(fx0, nx), bx1 = index(fx1, nx), by0 = index(fy0, ny), by1 = index(fy1, ny);
-  const std::size_t ncx = ni_ - 1;
   for (std::size_t by = by0; by <= by1; ++by) {
     for (std::size_t bx = bx0; bx <= bx1; ++bx) {
       const std::size_t b = by * lattice_nx_ + bx;
       for (std::uint32_t k = lattice_start_[b]; k < lattice_start_[b + 1]; ++k) {
-        const std::size_t c = lattice_cells_[k];
-        const CellBox& box = cell_box_[c];
-        if (box.x_max < region.x_min || box.x_min > region.x_max || box.y_max < region.y_min ||
-            box.y_min > region.y_max)
-          continue;
-        const std::size_t ci = c % ncx;
-        const std::size_t cj = c / ncx;
-        const std::size_t nodes[4] = {cj * ni_ + ci, cj * ni_ + ci + 1, (cj + 1) * ni_ + ci, (cj + 1) * ni_ + ci + 1};
-        const std::uint8_t bits = cell_wet_[c];
-        for (int n = 0; n < 4; ++n) {
-          if (bits & (1u << n)) bound = std::max(bound, node_speed_[nodes[n]]);
-        }
+        bound = std::max(bound, cell_speed_bound(lattice_cells_[k], region));
       }
     }
   }

@@ -237,9 +237,11 @@ class NetcdfField final : public CurrentField {
   [[nodiscard]] Vec2 column_mean(std::size_t column, double z_top, double z_bottom) const noexcept;
   [[nodiscard]] Vec2 column_value(std::size_t column, double z) const noexcept;
   [[nodiscard]] Vec2 evaluate(double x, double y, double z_top, double z_bottom, double t, bool point) const noexcept;
+  [[nodiscard]] Vec2 evaluate_at(const Stencil& where, double z_top, double z_bottom, double t,
+                                 bool point) const noexcept;
+  /// The largest speed at the wet nodes of cell c if its box meets `region`, else 0 (m/s).
+  [[nodiscard]] double cell_speed_bound(std::size_t c, const Region& region) const noexcept;
   /// The stencil's and the two records' weighted sum of a value per column.
-  template <class ColumnValue>
-  [[nodiscard]] Vec2 interpolate(double x, double y, double t, ColumnValue&& column_value_at) const noexcept;
   template <class ColumnValue>
   [[nodiscard]] Vec2 interpolate_at(const Stencil& st, double t, ColumnValue&& column_value_at) const noexcept;
 

@@ -59,6 +59,10 @@ double longest_leg(std::span<const Vec2> points);
 /// `points` of them, is admissible (a and b are taken to be).
 bool segment_admissible(const WaypointCheck& admissible, Vec2 a, Vec2 b, double step, double points = 1.0);
 
+/// segment_admissible for every leg of a polyline.
+bool polyline_admissible(const WaypointCheck& admissible, std::span<const Vec2> points, double step,
+                         double points_per_leg);
+
 /// Splits every leg longer than `leg` into equal parts no longer than it,
 /// where the new points are admissible. `parent`, when given, gets the index
 /// of the old leg each new leg is part of.

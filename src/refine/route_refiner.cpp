@@ -26,6 +26,14 @@ bool segment_admissible(const WaypointCheck& admissible, Vec2 a, Vec2 b, double 
   return true;
 }
 
+bool polyline_admissible(const WaypointCheck& admissible, std::span<const Vec2> points, double step,
+                         double points_per_leg) {
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    if (!segment_admissible(admissible, points[i], points[i + 1], step, points_per_leg)) return false;
+  }
+  return true;
+}
+
 std::vector<Vec2> split_legs(std::span<const Vec2> points, double leg, const WaypointCheck& admissible,
                              std::vector<std::size_t>* parent) {
   std::vector<Vec2> out{points.front()};
@@ -136,14 +144,13 @@ class Coster {
 
   std::uint64_t evaluations = 0;
 
-  // Every point of a -> b at most `step` apart (land_step_ by default), and
-  // at least `points` of them, is admissible (a and b are).
-  bool in_water(Vec2 a, Vec2 b, double step = 0.0, double points = 1.0) const {
-    if (admissible_ == nullptr || !(land_step_ > 0.0)) return true;
-    return refine_detail::segment_admissible(*admissible_, a, b, step > 0.0 ? step : land_step_, points);
+ private:
+  // Every point of a -> b at most land_step_ apart is admissible (a and b are).
+  bool in_water(Vec2 a, Vec2 b) const {
+    return admissible_ == nullptr || !(land_step_ > 0.0) ||
+           refine_detail::segment_admissible(*admissible_, a, b, land_step_);
   }
 
- private:
   EdgeCostExecutor& executor_;
   const WaypointCheck* admissible_;
   double land_step_;
@@ -381,10 +388,8 @@ RoutePlan refine_route(std::span<const RoutePlan> starts, const WaypointCheck& a
   // coast between the candidates' samples falls back to an earlier route
   // (the starting route itself is the search's and is not checked).
   const auto in_water = [&](const RoutePlan& r) {
-    for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
-      if (!coster.in_water(r.points[i], r.points[i + 1], settings.land_step / 32.0, 256.0)) return false;
-    }
-    return true;
+    return !(settings.land_step > 0.0) ||
+           refine_detail::polyline_admissible(admissible, r.points, settings.land_step / 32.0, 256.0);
   };
   std::size_t k = kept.size() - 1;
   while (k > 0 && !in_water(kept[k])) --k;

@@ -31,10 +31,9 @@ class ScenarioOceans {
         land_step_(land_step) {}
 
   // As the single-scenario refinement checks its legs (RefineSettings::land_step).
-  [[nodiscard]] bool in_water(Vec2 a, Vec2 b, double step, double points = 1.0) const {
-    return !(land_step_ > 0.0) || refine_detail::segment_admissible(admissible_, a, b, step, points);
+  [[nodiscard]] bool in_water(Vec2 a, Vec2 b) const {
+    return !(land_step_ > 0.0) || refine_detail::segment_admissible(admissible_, a, b, land_step_);
   }
-  [[nodiscard]] double land_step() const { return land_step_; }
 
   // A waypoint's arrivals are judged by the objective of the arrivals at the
   // goal they would give if every scenario's remaining time stayed what it
@@ -52,7 +51,7 @@ class ScenarioOceans {
     out.assign(legs.size(), State(K, infeasible_time));
     for (std::size_t i = 0; i < legs.size(); ++i) {
       const ChainLeg<State>& leg = legs[i];
-      if (!leg.fly || leg.from == leg.to || !in_water(leg.from, leg.to, land_step_)) continue;
+      if (!leg.fly || leg.from == leg.to || !in_water(leg.from, leg.to)) continue;
       const auto profile = static_cast<std::size_t>(profiles_[leg.leg]);
       for (std::size_t k = 0; k < K; ++k) {
         const double t = leg.depart[k];
@@ -180,8 +179,9 @@ RobustRoute refine_robust_route(const RobustRoute& start, std::span<const EdgeTr
   // The final land check, as the single-scenario refinement's: 32 times as
   // fine as the legs' and at 256 points of every leg at least; a route that
   // fails it gives way to the starting route (the search's own).
-  for (std::size_t i = 0; i + 1 < route.points.size(); ++i) {
-    if (!oceans.in_water(route.points[i], route.points[i + 1], settings.land_step / 32.0, 256.0)) return start;
+  if (settings.land_step > 0.0 &&
+      !refine_detail::polyline_admissible(admissible, route.points, settings.land_step / 32.0, 256.0)) {
+    return start;
   }
   return route;
 }

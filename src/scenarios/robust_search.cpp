@@ -394,15 +394,14 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
     const QueueEntry top = heap.back();
     heap.pop_back();
-    if (labels[top.label].dead) {
-      release(top.label);
-      continue;
-    }
-    if (top.node == goal) {
+    if (top.node == goal && !labels[top.label].dead) {
       found = top.label;
       break;
     }
-    if (top.key > best) continue;  // cannot beat a route already found
+    if (labels[top.label].dead || top.key > best) {  // superseded, or cannot beat a route already found
+      release(top.label);
+      continue;
+    }
     labels[top.label].expanded = true;
     ++stats.labels_expanded;
     if (options.progress && (stats.labels_expanded & 63u) == 0) {

@@ -153,16 +153,14 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   // passed the cut-off. A travel time is reported as the largest m seen (the
   // final one is the travel time itself, bar a numerical error of 1 %), so a
   // result still compares exactly with any other cut-off.
-  double current_bound = 0.0;
   const Region box{std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)};
-  {
-    if constexpr (std::is_same_v<Field, field::NetcdfField>) {
-      current_bound = field.speed_bound_near(box);
-    } else {
-      current_bound = base.speed_bound(box);
-    }
-    if (!(current_bound >= 0.0)) current_bound = std::numeric_limits<double>::infinity();
+  double current_bound = 0.0;
+  if constexpr (std::is_same_v<Field, field::NetcdfField>) {
+    current_bound = field.speed_bound_near(box);
+  } else {
+    current_bound = base.speed_bound(box);
   }
+  if (!(current_bound >= 0.0)) current_bound = std::numeric_limits<double>::infinity();
   EdgeEnvironment environment;
   if (base.land_sampling_step() > 0.0) environment = sample_environment(base, a, b);
   // Bands whose band means are identical everywhere (band_signature) have
@@ -248,9 +246,8 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
     double s = 0.0;
     double t = t0;
     double least = length * least_pace;  // the largest "least arrival" so far, as elapsed time
-    bool feasible = !(t0 + least > cutoff);
-    double k1 = feasible ? pace(0.0, t0) : 0.0;
-    feasible = k1 != 0.0;
+    double k1 = t0 + least > cutoff ? 0.0 : pace(0.0, t0);  // 0: infeasible, as pace reports it
+    bool feasible = k1 != 0.0;
     // The first step follows the pace's rate of change at the start (as ode45
     // picks its first step): a long first step whose error estimate is small by
     // accident would otherwise be accepted where the pace changes fast.
