@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,6 +20,15 @@ namespace auvplan {
 struct DepthRange {
   double top = 0.0;     // m
   double bottom = 0.0;  // m
+};
+
+/// Signed bounds of a current's components (x/y units per time unit):
+/// u_min <= u <= u_max and v_min <= v <= v_max.
+struct ComponentRanges {
+  double u_min = 0.0;
+  double u_max = 0.0;
+  double v_min = 0.0;
+  double v_max = 0.0;
 };
 
 class CurrentField {
@@ -38,6 +48,17 @@ class CurrentField {
   /// (used by the A* heuristic and by the traversal's early stop under a
   /// cut-off, so it must never be exceeded).
   [[nodiscard]] virtual double speed_bound(const Region& region) const = 0;
+
+  /// True signed bounds on the components of band_mean over `region`, at any
+  /// time, for every band in `bands` (depth ranges, m; empty: any band). The
+  /// graph bound (bounds.hpp) takes the current along an edge from them, so
+  /// like speed_bound they must never be exceeded. Default: +-speed_bound.
+  [[nodiscard]] virtual ComponentRanges component_ranges(const Region& region,
+                                                         std::span<const DepthRange> bands) const {
+    (void)bands;
+    const double s = speed_bound(region);
+    return {-s, s, -s, s};
+  }
 
   /// Depths the field describes (m, positive down).
   [[nodiscard]] virtual DepthRange depth_range() const = 0;

@@ -8,13 +8,38 @@
 
 namespace auvplan {
 
-SpeedTiles::SpeedTiles(const CurrentField& field, const Region& region, double min_tile, int max_tiles)
+namespace {
+
+// The tighter of two true component ranges (both hold everywhere in a tile).
+ComponentRanges intersect(const ComponentRanges& a, const ComponentRanges& b) noexcept {
+  return {std::max(a.u_min, b.u_min), std::min(a.u_max, b.u_max), std::max(a.v_min, b.v_min),
+          std::min(a.v_max, b.v_max)};
+}
+
+// The largest c.e over the range's box of c, plus a relative 1e-12 for the
+// rounding of the products (a bound close to -V must not come out below the
+// truth), and never above the speed bound.
+double along(const ComponentRanges& r, double speed, Vec2 e) noexcept {
+  const double u = e.x >= 0.0 ? e.x * r.u_max : e.x * r.u_min;
+  const double v = e.y >= 0.0 ? e.y * r.v_max : e.y * r.v_min;
+  const double slack = 1e-12 * (std::abs(e.x) * std::max(std::abs(r.u_min), std::abs(r.u_max)) +
+                                std::abs(e.y) * std::max(std::abs(r.v_min), std::abs(r.v_max)));
+  const double c = u + v + slack;
+  return c < speed ? c : speed;  // a NaN range gives the speed bound
+}
+
+}  // namespace
+
+SpeedTiles::SpeedTiles(const CurrentField& field, const Region& region, double min_tile, int max_tiles,
+                       std::span<const DepthRange> bands)
     : region_(region) {
   const double w = region.x_max - region.x_min;
   const double h = region.y_max - region.y_min;
   global_ = field.speed_bound(region);
+  global_ranges_ = field.component_ranges(region, bands);
   if (!(w > 0.0) || !(h > 0.0) || !(min_tile > 0.0)) {
     max_.assign(1, global_);
+    ranges_.assign(1, global_ranges_);
     return;
   }
   nx_ = std::clamp(static_cast<int>(std::floor(w / min_tile)), 1, max_tiles);
@@ -22,6 +47,7 @@ SpeedTiles::SpeedTiles(const CurrentField& field, const Region& region, double m
   tile_x_ = w / nx_;
   tile_y_ = h / ny_;
   max_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+  ranges_.resize(max_.size());
   // Each tile's box is widened a little so that rounding at its edges cannot
   // leave a point of the region in no tile's bound.
   const double pad_x = 1e-9 * tile_x_;
@@ -32,6 +58,7 @@ SpeedTiles::SpeedTiles(const CurrentField& field, const Region& region, double m
                        region.y_min + j * tile_y_ - pad_y, region.y_min + (j + 1) * tile_y_ + pad_y};
       // A tile's bound never exceeds the region's (both are true bounds).
       max_[static_cast<std::size_t>(j) * nx_ + i] = std::min(field.speed_bound(box), global_);
+      ranges_[static_cast<std::size_t>(j) * nx_ + i] = intersect(field.component_ranges(box, bands), global_ranges_);
     }
   }
 }
@@ -56,7 +83,37 @@ double SpeedTiles::bound(double x_min, double x_max, double y_min, double y_max)
   return m;
 }
 
-std::vector<double> graph_lower_bounds(const Grid& grid, const SpeedTiles& tiles, double vehicle_speed) {
+double SpeedTiles::along_bound(double x_min, double x_max, double y_min, double y_max, Vec2 e) const noexcept {
+  if (!(x_min >= region_.x_min && x_max <= region_.x_max && y_min >= region_.y_min && y_max <= region_.y_max)) {
+    return along(global_ranges_, global_, e);
+  }
+  const auto index = [](double v, double lo, double tile, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - lo) / tile)), 0, n - 1);
+  };
+  // The same tiles as bound(), one more on each side.
+  const int i0 = std::max(index(x_min, region_.x_min, tile_x_, nx_) - 1, 0);
+  const int i1 = std::min(index(x_max, region_.x_min, tile_x_, nx_) + 1, nx_ - 1);
+  const int j0 = std::max(index(y_min, region_.y_min, tile_y_, ny_) - 1, 0);
+  const int j1 = std::min(index(y_max, region_.y_min, tile_y_, ny_) + 1, ny_ - 1);
+  double m = -std::numeric_limits<double>::infinity();
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const std::size_t t = static_cast<std::size_t>(j) * nx_ + i;
+      m = std::max(m, along(ranges_[t], max_[t], e));
+    }
+  }
+  return m;
+}
+
+std::vector<DepthRange> profile_bands(std::span<const DiveProfile> profiles) {
+  std::vector<DepthRange> bands;
+  bands.reserve(profiles.size());
+  for (const DiveProfile& p : profiles) bands.push_back({p.climb_to, p.dive_to});
+  return bands;
+}
+
+std::vector<double> graph_lower_bounds(const Grid& grid, const SpeedTiles& tiles, double vehicle_speed,
+                                       EdgeBound edge_bound) {
   if (!(vehicle_speed > 0.0)) throw Error(ErrorCode::internal, "graph_lower_bounds: vehicle speed must be > 0");
   const std::size_t n = grid.node_count();
   const NodeId goal = grid.goal();
@@ -70,8 +127,14 @@ std::vector<double> graph_lower_bounds(const Grid& grid, const SpeedTiles& tiles
   const auto weight = [&](NodeId u, NodeId v) {
     const Vec2 a = grid.position(u);
     const Vec2 b = grid.position(v);
-    const double c = tiles.bound(std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y));
-    return shrink * norm(b - a) / (vehicle_speed + c);
+    const double length = norm(b - a);
+    const double x_min = std::min(a.x, b.x), x_max = std::max(a.x, b.x);
+    const double y_min = std::min(a.y, b.y), y_max = std::max(a.y, b.y);
+    if (edge_bound == EdgeBound::speed) return shrink * length / (vehicle_speed + tiles.bound(x_min, x_max, y_min, y_max));
+    if (!(length > 0.0)) return 0.0;
+    const double c = tiles.along_bound(x_min, x_max, y_min, y_max, (1.0 / length) * (b - a));
+    const double speed = vehicle_speed + c;  // the fastest ground speed along the edge
+    return speed > 0.0 ? shrink * length / speed : std::numeric_limits<double>::infinity();
   };
   std::vector<double> bound(n, std::numeric_limits<double>::infinity());
   std::vector<NodeId> heads(grid.max_out_degree());

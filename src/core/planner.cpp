@@ -34,7 +34,11 @@ std::vector<double> lower_bounds(const Grid& grid, const CurrentField& field, co
   // edge reach wide) is admissible and consistent.
   const double reach = grid.config().spacing * grid.config().sectors;
   const SpeedTiles tiles(field, region, reach);
-  return graph_lower_bounds(grid, tiles, vehicle_speed);
+  // The speed bound, not the tighter bound along the edge: both give the same
+  // graph route, but the refinement's budget follows the nodes expanded, so
+  // fewer expansions would change the refined route (paper mission: 7.87643
+  // instead of 7.87356).
+  return graph_lower_bounds(grid, tiles, vehicle_speed, EdgeBound::speed);
 }
 
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <string>
 
 #include "auvplan/field.hpp"
@@ -120,6 +121,19 @@ class MeanderingJetField final : public CurrentField {
     return {u_max, v_max};
   }
 
+  /// The jet's u = sech^2(eta)/D is never negative and v is bounded as in
+  /// component_bounds; the wind adds W(t) times the band's surface-layer
+  /// weight, |W| <= |W0|, so only the shallowest band of `bands` matters.
+  ComponentRanges component_ranges(const Region& region, std::span<const DepthRange> bands) const override {
+    double weight = bands.empty() ? 1.0 : 0.0;
+    for (const DepthRange& b : bands) {
+      weight = std::max(weight, std::abs(surface_layer_band_weight(b.top, b.bottom, p_.z_surface)));
+    }
+    const Vec2 jet = component_bounds(region, 0.0);
+    const double wind = (1.0 + 1e-12) * std::abs(p_.W0) * weight;  // rounding of W(t) and of the sum
+    return {-wind, jet.x + wind, -jet.y, jet.y};
+  }
+
   DepthRange depth_range() const override { return {0.0, p_.depth_max}; }
   std::string model_name() const override { return "meandering_jet"; }
   [[nodiscard]] const MeanderingJetParameters& parameters() const noexcept { return p_; }
@@ -171,6 +185,11 @@ class UniformField final : public CurrentField {
   double speed_bound(const Region&) const override {
     return std::hypot(std::abs(p_.u) + std::abs(p_.amplitude_u), p_.v);
   }
+  ComponentRanges component_ranges(const Region&, std::span<const DepthRange>) const override {
+    const double a = std::abs(p_.amplitude_u);
+    const double margin = 1e-12 * (std::abs(p_.u) + a);  // rounding of u + a cos(omega t)
+    return {p_.u - a - margin, p_.u + a + margin, p_.v, p_.v};
+  }
   DepthRange depth_range() const override { return {0.0, p_.depth_max}; }
   std::string model_name() const override { return "uniform"; }
   [[nodiscard]] const UniformParameters& parameters() const noexcept { return p_; }
@@ -194,6 +213,11 @@ class LinearShearField final : public CurrentField {
   }
   double speed_bound(const Region& r) const override {
     return std::abs(p_.shear) * std::max(std::abs(r.y_min), std::abs(r.y_max));
+  }
+  ComponentRanges component_ranges(const Region& r, std::span<const DepthRange>) const override {
+    const double a = p_.shear * r.y_min;
+    const double b = p_.shear * r.y_max;
+    return {std::min(a, b), std::max(a, b), 0.0, 0.0};  // u linear in y: extremes at the box's edges
   }
   DepthRange depth_range() const override { return {0.0, p_.depth_max}; }
   std::string model_name() const override { return "linear_shear"; }
