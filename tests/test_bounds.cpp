@@ -80,7 +80,8 @@ TEST(Bounds, TilesBoundTheSpeedInAnyBox) {
 // Band means of every band sampled in the box at random times: each inside the
 // field's component ranges, and c.e never above the tiles' bound along e.
 void expect_ranges_hold(const auvplan::CurrentField& f, const Region& region, std::mt19937_64& rng,
-                        const std::vector<auvplan::DepthRange>& bands, int boxes, int samples) {
+                        const std::vector<auvplan::DepthRange>& bands, int boxes, int samples, double t0 = 0.0,
+                        double span = 40.0) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auvplan::SpeedTiles tiles(f, region, 0.05 * (region.x_max - region.x_min), 96, bands);
   std::size_t checked = 0;
@@ -99,7 +100,7 @@ void expect_ranges_hold(const auvplan::CurrentField& f, const Region& region, st
     for (int i = 0; i < samples; ++i) {
       const double px = box.x_min + (box.x_max - box.x_min) * unit(rng);
       const double py = box.y_min + (box.y_max - box.y_min) * unit(rng);
-      const double t = 40.0 * unit(rng);
+      const double t = t0 + span * unit(rng);
       const auvplan::DepthRange& band = bands[rng() % bands.size()];
       const Vec2 c = f.band_mean(px, py, band.top, band.bottom, t);
       if (!std::isfinite(c.x) || !std::isfinite(c.y)) continue;  // land
@@ -159,8 +160,16 @@ TEST(Bounds, NetcdfComponentRangesHold) {
   const auvplan::Planner planner(m);
   std::mt19937_64 rng(auvplan::testing::test_seed() + 4);
   SCOPED_TRACE("seed " + std::to_string(auvplan::testing::test_seed() + 4));
-  // Times within the forecast's records.
-  expect_ranges_hold(planner.field(), m.region, rng, auvplan::profile_bands(planner.profiles()), 40, 50);
+  // Times over two days from the start: within the forecast's records and past them.
+  expect_ranges_hold(planner.field(), m.region, rng, auvplan::profile_bands(planner.profiles()), 40, 50,
+                     m.start_time, 2.0 * 86400.0);
+  // The lattice's ranges, not the default +-speed_bound: tighter somewhere.
+  const Region& r = m.region;
+  const Region box{r.x_min + 0.4 * (r.x_max - r.x_min), r.x_min + 0.5 * (r.x_max - r.x_min),
+                   r.y_min + 0.4 * (r.y_max - r.y_min), r.y_min + 0.5 * (r.y_max - r.y_min)};
+  const auvplan::ComponentRanges c = planner.field().component_ranges(box, {});
+  const double s = planner.field().speed_bound(box);
+  EXPECT_LT(c.u_max - c.u_min + c.v_max - c.v_min, 4.0 * s);
 }
 
 // The graph bound against real edge costs: every edge of the grid at a few

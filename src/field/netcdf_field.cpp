@@ -485,27 +485,56 @@ double NetcdfField::speed_bound(const Region& region) const {
   return bound;
 }
 
-double NetcdfField::speed_bound_near(const Region& region) const noexcept {
-  double bound = 0.0;
-  if (lattice_nx_ == 0) return bound;
+template <class Visit>
+void NetcdfField::for_each_cell_near(const Region& region, Visit&& visit) const noexcept {
+  if (lattice_nx_ == 0) return;
   const double fx0 = (region.x_min - lattice_x0_) * lattice_inv_dx_;
   const double fx1 = (region.x_max - lattice_x0_) * lattice_inv_dx_;
   const double fy0 = (region.y_min - lattice_y0_) * lattice_inv_dy_;
   const double fy1 = (region.y_max - lattice_y0_) * lattice_inv_dy_;
   const auto nx = static_cast<double>(lattice_nx_);
   const auto ny = static_cast<double>(lattice_ny_);
-  if (!(fx1 >= 0.0 && fy1 >= 0.0 && fx0 < nx && fy0 < ny)) return bound;  // no located point there
+  if (!(fx1 >= 0.0 && fy1 >= 0.0 && fx0 < nx && fy0 < ny)) return;  // no located point there
   const auto index = [](double f, double n) { return static_cast<std::size_t>(std::clamp(std::floor(f), 0.0, n - 1.0)); };
   const std::size_t bx0 = index(fx0, nx), bx1 = index(fx1, nx), by0 = index(fy0, ny), by1 = index(fy1, ny);
   for (std::size_t by = by0; by <= by1; ++by) {
     for (std::size_t bx = bx0; bx <= bx1; ++bx) {
       const std::size_t b = by * lattice_nx_ + bx;
-      for (std::uint32_t k = lattice_start_[b]; k < lattice_start_[b + 1]; ++k) {
-        bound = std::max(bound, cell_speed_bound(lattice_cells_[k], region));
-      }
+      for (std::uint32_t k = lattice_start_[b]; k < lattice_start_[b + 1]; ++k) visit(lattice_cells_[k]);
     }
   }
+}
+
+double NetcdfField::speed_bound_near(const Region& region) const noexcept {
+  double bound = 0.0;
+  for_each_cell_near(region, [&](std::size_t c) { bound = std::max(bound, cell_speed_bound(c, region)); });
   return bound;
+}
+
+ComponentRanges NetcdfField::component_ranges(const Region& region, std::span<const DepthRange>) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  ComponentRanges r{inf, -inf, inf, -inf};
+  const std::size_t ncx = ni_ > 1 ? ni_ - 1 : 1;
+  for_each_cell_near(region, [&](std::size_t c) {
+    const std::uint8_t bits = cell_wet_[c];
+    const CellBox& box = cell_box_[c];
+    if (bits == 0 || box.x_max < region.x_min || box.x_min > region.x_max || box.y_max < region.y_min ||
+        box.y_min > region.y_max)
+      return;
+    const std::size_t ci = c % ncx;
+    const std::size_t cj = c / ncx;
+    const std::size_t nodes[4] = {cj * ni_ + ci, cj * ni_ + ci + 1, (cj + 1) * ni_ + ci, (cj + 1) * ni_ + ci + 1};
+    for (int k = 0; k < 4; ++k) {
+      if (!(bits & (1u << k))) continue;
+      const ComponentRanges& n = node_range_[nodes[k]];
+      r = {std::min(r.u_min, n.u_min), std::max(r.u_max, n.u_max), std::min(r.v_min, n.v_min),
+           std::max(r.v_max, n.v_max)};
+    }
+  });
+  if (!(r.u_min <= r.u_max)) return {};  // no wet cell: no finite band mean there
+  // The interpolations' weighted sums round: a relative margin.
+  const double margin = 1e-9 * std::max({std::abs(r.u_min), std::abs(r.u_max), std::abs(r.v_min), std::abs(r.v_max)});
+  return {r.u_min - margin, r.u_max + margin, r.v_min - margin, r.v_max + margin};
 }
 
 DepthRange NetcdfField::depth_range() const { return {0.0, depth_max_}; }
@@ -867,6 +896,10 @@ std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& co
     F.depth_.assign(nrec * nodes * F.nlev_, nan);
     F.level_.assign(nrec * nodes * F.nlev_, NetcdfField::Level{nan, nan, nan, nan});
     F.node_speed_.assign(nodes, 0.0);
+    F.node_range_.assign(nodes, ComponentRanges{std::numeric_limits<double>::infinity(),
+                                                -std::numeric_limits<double>::infinity(),
+                                                std::numeric_limits<double>::infinity(),
+                                                -std::numeric_limits<double>::infinity()});
     std::vector<std::uint8_t> has_data(nodes, 1);
     nc::RecordFields rf;
     std::vector<std::size_t> order(F.nlev_);
@@ -906,6 +939,9 @@ std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& co
             L[count].iv = L[count - 1].iv + 0.5 * w * (L[count - 1].v + L[count].v);
           }
           F.node_speed_[n] = std::max(F.node_speed_[n], std::hypot(L[count].u, L[count].v));
+          ComponentRanges& range = F.node_range_[n];
+          range = {std::min(range.u_min, L[count].u), std::max(range.u_max, L[count].u),
+                   std::min(range.v_min, L[count].v), std::max(range.v_max, L[count].v)};
           ++count;
         }
         F.count_[column] = static_cast<std::uint16_t>(count);
@@ -925,6 +961,7 @@ std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& co
       if (!wet) {
         for (std::size_t r = 0; r < nrec; ++r) F.count_[r * nodes + n] = 0;
         F.node_speed_[n] = 0.0;
+        F.node_range_[n] = ComponentRanges{};
         continue;
       }
       ++info.wet_nodes;
@@ -1055,7 +1092,7 @@ std::shared_ptr<const NetcdfField> load_netcdf_field(const NetcdfFieldConfig& co
     }
 
     info.memory_bytes = sizeof(NetcdfField) + bytes_of(F.pos_) + bytes_of(F.wet_) + bytes_of(F.bottom_) +
-                        bytes_of(F.node_speed_) + bytes_of(F.count_) + bytes_of(F.depth_) + bytes_of(F.level_) +
+                        bytes_of(F.node_speed_) + bytes_of(F.node_range_) + bytes_of(F.count_) + bytes_of(F.depth_) + bytes_of(F.level_) +
                         bytes_of(F.times_) + bytes_of(F.cell_box_) + bytes_of(F.cell_wet_) +
                         bytes_of(F.lattice_start_) + bytes_of(F.lattice_cells_) + bytes_of(F.geo_) +
                         bytes_of(F.grid_angle_) + bytes_of(F.frame_rotation_);

@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "auvplan/field.hpp"
@@ -127,6 +128,11 @@ class NetcdfField final : public CurrentField {
   /// meets it (the cells a point there can be located in), cheap for an
   /// edge's box; at least that of speed_bound's cells for any region.
   [[nodiscard]] double speed_bound_near(const Region& region) const noexcept;
+  /// The least and largest u and v over the wet nodes of the lattice's cells
+  /// whose box meets `region` (all records and levels, so any band): every
+  /// interpolation weight is convex. Zero where no such cell is wet.
+  [[nodiscard]] ComponentRanges component_ranges(const Region& region,
+                                                 std::span<const DepthRange> bands) const override;
   /// 0 .. the deepest bottom (h) or level of the loaded wet nodes.
   [[nodiscard]] DepthRange depth_range() const override;
   [[nodiscard]] bool is_water(double x, double y) const override;
@@ -241,6 +247,9 @@ class NetcdfField final : public CurrentField {
                                  bool point) const noexcept;
   /// The largest speed at the wet nodes of cell c if its box meets `region`, else 0 (m/s).
   [[nodiscard]] double cell_speed_bound(std::size_t c, const Region& region) const noexcept;
+  /// Calls visit(c) for each cell of the lattice's buckets that `region` meets.
+  template <class Visit>
+  void for_each_cell_near(const Region& region, Visit&& visit) const noexcept;
   /// The stencil's and the two records' weighted sum of a value per column.
   template <class ColumnValue>
   [[nodiscard]] Vec2 interpolate_at(const Stencil& st, double t, ColumnValue&& column_value_at) const noexcept;
@@ -251,6 +260,7 @@ class NetcdfField final : public CurrentField {
   std::vector<std::uint8_t> wet_;       // node wet (see the land rule)
   std::vector<double> bottom_;          // water depth at each node (m)
   std::vector<double> node_speed_;      // max |velocity| at each node over levels and records
+  std::vector<ComponentRanges> node_range_;  // least and largest u, v at each node over levels and records
   // Columns: column c = record * nodes + node; level slots c * nlev_ .. + count_[c].
   std::vector<std::uint16_t> count_;
   std::vector<double> depth_;
