@@ -184,6 +184,8 @@ void expect_admissible_and_consistent(const auvplan::Mission& m) {
   for (const auvplan::EdgeBound kind : {auvplan::EdgeBound::speed, auvplan::EdgeBound::along}) {
     SCOPED_TRACE(kind == auvplan::EdgeBound::speed ? "speed bound" : "bound along the edge");
     const std::vector<double> bound = auvplan::graph_lower_bounds(grid, tiles, m.vehicle.speed, kind);
+    const std::vector<double> edge = auvplan::edge_lower_bounds(grid, tiles, m.vehicle.speed, kind);
+    ASSERT_EQ(edge.size(), grid.node_count() * grid.max_out_degree());
     ASSERT_EQ(bound.size(), grid.node_count());
     EXPECT_EQ(bound[grid.goal()], 0.0);
     const double fastest = m.vehicle.speed + planner.field().speed_bound(m.region);
@@ -202,6 +204,12 @@ void expect_admissible_and_consistent(const auvplan::Mission& m) {
           if (!best.feasible()) continue;
           ++checked;
           EXPECT_LE(bound[u], best.travel_time + bound[v]) << "edge " << u << " -> " << v;
+          // The edge's own weight bounds its travel time, and the bound's drop is at most it.
+          const double w = edge[static_cast<std::size_t>(u) * grid.max_out_degree() + k];
+          EXPECT_LE(w, best.travel_time) << "edge " << u << " -> " << v;
+          if (std::isfinite(bound[v])) {
+            EXPECT_LE(bound[u] - bound[v], w * (1.0 + 1e-12) + 1e-12) << "edge " << u << " -> " << v;
+          }
         }
       }
     }

@@ -107,6 +107,7 @@ struct RandomCase {
   TestCosts costs{1, 1};
   std::vector<double> weights;
   std::vector<double> bounds;  // [v * K + k], consistent
+  std::vector<double> edge_bounds;  // [(u * max_out_degree + i) * K + k]: least travel time of u's i-th edge
 };
 
 RandomCase make_case(std::mt19937_64& rng) {
@@ -154,6 +155,16 @@ RandomCase make_case(std::mt19937_64& rng) {
     }
     // Nodes that cannot reach the goal get a large finite bound (any works).
     for (NodeId v = 0; v < c.n; ++v) c.bounds[v * c.K + k] = std::isfinite(d[v]) ? d[v] : 1e9;
+  }
+  // Every edge's least travel time over its profiles (infinity: none flies).
+  const std::size_t degree_max = c.graph.max_out_degree();
+  c.edge_bounds.assign(c.n * degree_max * c.K, 0.0);
+  for (NodeId u = 0; u < c.n; ++u) {
+    for (std::size_t i = 0; i < c.graph.heads(u).size(); ++i) {
+      for (std::size_t k = 0; k < c.K; ++k) {
+        c.edge_bounds[(u * degree_max + i) * c.K + k] = min_cost[k][u * c.n + c.graph.heads(u)[i]];
+      }
+    }
   }
   return c;
 }
@@ -314,6 +325,64 @@ TEST(RobustSearch, SpeculationOnTheNextLabelsChangesOnlyTheBatches) {
     }
   }
   EXPECT_GT(compared, 300);  // most cases expand more than the start
+}
+
+// Edge lower bounds skip hopeless flights and tighten cut-offs, never change
+// the labels or the route: with and without them, with and without a cap and
+// speculation, everything but the flights is the same, and the flights are
+// no more.
+TEST(RobustSearch, EdgeLowerBoundsChangeOnlyTheFlights) {
+  const std::uint64_t seed = test_seed();
+  SCOPED_TRACE("AUVPLAN_TEST_SEED=" + std::to_string(seed));
+  std::mt19937_64 rng(seed + 2);
+  int compared = 0;
+  int fewer = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    RandomCase c = make_case(rng);
+    std::vector<double> depart(c.K);
+    for (std::size_t k = 0; k < c.K; ++k) depart[k] = 0.25 * static_cast<double>(k) + 0.1 * trial;
+    for (const ScenarioObjective objective : {ScenarioObjective::worst, ScenarioObjective::expected}) {
+      for (const std::size_t cap : {std::size_t{0}, std::size_t{2}}) {
+        for (const std::size_t lookahead : {std::size_t{1}, std::size_t{3}}) {
+          SCOPED_TRACE("trial " + std::to_string(trial) + " " + to_string(objective) + " cap " +
+                       std::to_string(cap) + " lookahead " + std::to_string(lookahead));
+          RobustSearchOptions options;
+          options.objective = objective;
+          options.weights = c.weights;
+          options.profiles = c.P;
+          options.lower_bounds = c.bounds;
+          options.max_labels_per_node = cap;
+          options.lookahead = lookahead;
+          const NodeId goal = static_cast<NodeId>(c.n - 1);
+          const RobustSearchOutcome without = robust_search(c.graph, 0, goal, depart, c.costs, options);
+          options.edge_lower_bounds = c.edge_bounds;
+          const RobustSearchOutcome with = robust_search(c.graph, 0, goal, depart, c.costs, options);
+          ASSERT_EQ(with.status, without.status);
+          EXPECT_EQ(with.nodes, without.nodes);
+          EXPECT_EQ(with.profiles, without.profiles);
+          EXPECT_EQ(with.times, without.times);
+          EXPECT_EQ(with.objective, without.objective);
+          EXPECT_EQ(with.lower_bound, without.lower_bound);
+          EXPECT_EQ(with.stats.labels_created, without.stats.labels_created);
+          EXPECT_EQ(with.stats.labels_expanded, without.stats.labels_expanded);
+          EXPECT_EQ(with.stats.labels_superseded, without.stats.labels_superseded);
+          EXPECT_EQ(with.stats.labels_discarded, without.stats.labels_discarded);
+          EXPECT_EQ(with.stats.candidates, without.stats.candidates);
+          EXPECT_EQ(with.stats.pruned_by_bound, without.stats.pruned_by_bound);
+          EXPECT_EQ(with.stats.dominated, without.stats.dominated);
+          if (lookahead == 1) {
+            // Round by round the pairs left are a subset (cut-offs no larger); a
+            // speculation's re-flights under a cap are not ordered so.
+            EXPECT_LE(with.stats.evaluations, without.stats.evaluations);
+            if (with.stats.evaluations < without.stats.evaluations) ++fewer;
+          }
+          if (without.stats.labels_expanded > 1) ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(fewer, 0);  // they do skip flights
 }
 
 // ---------------------------------------------------------------------------

@@ -66,4 +66,11 @@ enum class EdgeBound { speed, along };
 [[nodiscard]] std::vector<double> graph_lower_bounds(const Grid& grid, const SpeedTiles& tiles, double vehicle_speed,
                                                      EdgeBound edge_bound = EdgeBound::along);
 
+/// The weights of that search: a lower bound (time units) on the travel time
+/// of every edge (any profile, any departure), infinity where no profile
+/// makes headway, at [u * grid.max_out_degree() + i] for u's i-th out-edge in
+/// grid.out_edges order (unused slots 0).
+[[nodiscard]] std::vector<double> edge_lower_bounds(const Grid& grid, const SpeedTiles& tiles, double vehicle_speed,
+                                                    EdgeBound edge_bound = EdgeBound::along);
+
 }  // namespace auvplan

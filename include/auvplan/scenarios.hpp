@@ -61,6 +61,12 @@ struct RobustSearchOptions {
   /// Lower bound on the remaining travel time (time units) of node v in
   /// scenario k at [v * K + k], consistent in each scenario; empty: 0.
   std::vector<double> lower_bounds;
+  /// Lower bound on the travel time (time units) of u's i-th out-edge
+  /// (graph.out_edges order) in scenario k, any profile and departure, at
+  /// [(u * graph.max_out_degree() + i) * K + k] (e.g. bounds.hpp's
+  /// edge_lower_bounds); empty: none. It changes which flights are skipped as
+  /// hopeless, never the labels or the route.
+  std::vector<double> edge_lower_bounds;
   /// Objective of a route known to exist (time units): candidates whose bound
   /// exceeds it are pruned from the start. infeasible_time: none known.
   double incumbent = infeasible_time;

@@ -28,6 +28,25 @@ double along(const ComponentRanges& r, double speed, Vec2 e) noexcept {
   return c < speed ? c : speed;  // a NaN range gives the speed bound
 }
 
+// The weight of edge u -> v: a lower bound on its travel time. Weights are
+// shrunk by a relative 1e-9 so that rounding in the sums of the backward
+// search can never make a bound exceed a true travel time (an edge flown
+// exactly at V + the bound, e.g. along a uniform current, takes its weight).
+double edge_weight(const Grid& grid, const SpeedTiles& tiles, double vehicle_speed, EdgeBound edge_bound, NodeId u,
+                   NodeId v) noexcept {
+  constexpr double shrink = 1.0 - 1e-9;
+  const Vec2 a = grid.position(u);
+  const Vec2 b = grid.position(v);
+  const double length = norm(b - a);
+  const double x_min = std::min(a.x, b.x), x_max = std::max(a.x, b.x);
+  const double y_min = std::min(a.y, b.y), y_max = std::max(a.y, b.y);
+  if (edge_bound == EdgeBound::speed) return shrink * length / (vehicle_speed + tiles.bound(x_min, x_max, y_min, y_max));
+  if (!(length > 0.0)) return 0.0;
+  const double c = tiles.along_bound(x_min, x_max, y_min, y_max, (1.0 / length) * (b - a));
+  const double speed = vehicle_speed + c;  // the fastest ground speed along the edge
+  return speed > 0.0 ? shrink * length / speed : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 SpeedTiles::SpeedTiles(const CurrentField& field, const Region& region, double min_tile, int max_tiles,
@@ -120,22 +139,7 @@ std::vector<double> graph_lower_bounds(const Grid& grid, const SpeedTiles& tiles
   const NodeId start = grid.start();
   // An off-grid start has out-edges only (a start on a vertex is an ordinary vertex).
   const bool off_grid_start = start >= static_cast<NodeId>(grid.columns() * grid.rows());
-  // Weights are shrunk by a relative 1e-9 so that rounding in the sums below
-  // can never make a bound exceed a true travel time (an edge flown exactly at
-  // V + the bound, e.g. along a uniform current, takes its weight).
-  constexpr double shrink = 1.0 - 1e-9;
-  const auto weight = [&](NodeId u, NodeId v) {
-    const Vec2 a = grid.position(u);
-    const Vec2 b = grid.position(v);
-    const double length = norm(b - a);
-    const double x_min = std::min(a.x, b.x), x_max = std::max(a.x, b.x);
-    const double y_min = std::min(a.y, b.y), y_max = std::max(a.y, b.y);
-    if (edge_bound == EdgeBound::speed) return shrink * length / (vehicle_speed + tiles.bound(x_min, x_max, y_min, y_max));
-    if (!(length > 0.0)) return 0.0;
-    const double c = tiles.along_bound(x_min, x_max, y_min, y_max, (1.0 / length) * (b - a));
-    const double speed = vehicle_speed + c;  // the fastest ground speed along the edge
-    return speed > 0.0 ? shrink * length / speed : std::numeric_limits<double>::infinity();
-  };
+  const auto weight = [&](NodeId u, NodeId v) { return edge_weight(grid, tiles, vehicle_speed, edge_bound, u, v); };
   std::vector<double> bound(n, std::numeric_limits<double>::infinity());
   std::vector<NodeId> heads(grid.max_out_degree());
   // The tails of the goal: the nodes with an edge into it (the start aside).
@@ -191,6 +195,21 @@ std::vector<double> graph_lower_bounds(const Grid& grid, const SpeedTiles& tiles
     bound[start] = b;
   }
   return bound;
+}
+
+std::vector<double> edge_lower_bounds(const Grid& grid, const SpeedTiles& tiles, double vehicle_speed,
+                                      EdgeBound edge_bound) {
+  if (!(vehicle_speed > 0.0)) throw Error(ErrorCode::internal, "edge_lower_bounds: vehicle speed must be > 0");
+  const std::size_t degree_max = grid.max_out_degree();
+  std::vector<double> out(grid.node_count() * degree_max, 0.0);
+  std::vector<NodeId> heads(degree_max);
+  for (NodeId u = 0; u < grid.node_count(); ++u) {
+    const std::size_t degree = grid.out_edges(u, heads);
+    for (std::size_t i = 0; i < degree; ++i) {
+      out[static_cast<std::size_t>(u) * degree_max + i] = edge_weight(grid, tiles, vehicle_speed, edge_bound, u, heads[i]);
+    }
+  }
+  return out;
 }
 
 }  // namespace auvplan

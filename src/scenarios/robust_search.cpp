@@ -84,6 +84,10 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
   if (!options.lower_bounds.empty() && options.lower_bounds.size() != n * K) {
     throw Error(ErrorCode::internal, "robust search: one lower bound per node and scenario is needed");
   }
+  const std::size_t degree_max = graph.max_out_degree();
+  if (!options.edge_lower_bounds.empty() && options.edge_lower_bounds.size() != n * degree_max * K) {
+    throw Error(ErrorCode::internal, "robust search: one edge lower bound per out-edge slot and scenario is needed");
+  }
   const std::vector<double>& w = options.weights;
   const auto h = [&](NodeId v, std::size_t k) {
     return options.lower_bounds.empty() ? 0.0 : options.lower_bounds[static_cast<std::size_t>(v) * K + k];
@@ -207,13 +211,24 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     for (std::size_t i = 0; i < e.degree; ++i) {
       for (std::size_t k = 0; k < K; ++k) {
         const double drop = h(u, k) - h(e.heads[i], k);
-        e.earliest[i * K + k] = std::max(own[k], own[k] + drop - 1e-9 * (1.0 + std::abs(own[k]) + std::abs(drop)));
+        double least = std::max(own[k], own[k] + drop - 1e-9 * (1.0 + std::abs(own[k]) + std::abs(drop)));
+        // The edge's own bound, never below the drop of a consistent bound,
+        // and well above it on edges that lead away from the goal.
+        if (!options.edge_lower_bounds.empty()) {
+          const double edge = options.edge_lower_bounds[(static_cast<std::size_t>(u) * degree_max + i) * K + k];
+          least = !(edge < infeasible_time)
+                      ? infeasible_time
+                      : std::max(least, own[k] + edge - 1e-9 * (1.0 + std::abs(own[k]) + std::abs(edge)));
+        }
+        e.earliest[i * K + k] = least;
       }
       // A head that no pair can serve is not flown at all: the earliest
       // arrivals already cannot beat the best route, or a label there is no
       // later than them in every scenario (so it dominates every pair).
       const double* ea = &e.earliest[i * K];
-      bool hopeless = key_of(ea, e.heads[i]) > best;
+      // (An infinite earliest arrival: an edge that no profile can fly.)
+      const double head_key = key_of(ea, e.heads[i]);
+      bool hopeless = head_key > best || !(head_key < infeasible_time);
       for (std::size_t j = 0; j < at_node[e.heads[i]].size() && !hopeless; ++j) {
         hopeless = no_later(&arrivals[static_cast<std::size_t>(at_node[e.heads[i]][j]) * K], ea, K);
       }

@@ -162,12 +162,16 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     // As the plain search: the graph bound of bounds.hpp, per scenario (each
     // on its own, so spread over the workers).
     options.lower_bounds.resize(grid.node_count() * K);
+    const std::size_t slots = grid.node_count() * grid.max_out_degree();
+    options.edge_lower_bounds.resize(slots * K);
     const double reach = grid.config().spacing * grid.config().sectors;
     const std::vector<DepthRange> bands = profile_bands(profiles());
     executor->for_each(K, [&](std::size_t k) {
       const SpeedTiles tiles(planners_[k]->field(), mission_.region, reach, 96, bands);
       const std::vector<double> bound = graph_lower_bounds(grid, tiles, fastest_speed(mission_.vehicle));
       for (NodeId v = 0; v < grid.node_count(); ++v) options.lower_bounds[static_cast<std::size_t>(v) * K + k] = bound[v];
+      const std::vector<double> edge = edge_lower_bounds(grid, tiles, fastest_speed(mission_.vehicle));
+      for (std::size_t i = 0; i < slots; ++i) options.edge_lower_bounds[i * K + k] = edge[i];
     });
   }
 
