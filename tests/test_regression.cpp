@@ -205,4 +205,34 @@ TEST(Regression, RandomMissionsGiveTheRecordedRoutes) {
   check_against_reference(random_cases(seed));
 }
 
+// Deferred edges (search.hpp, provisional_margin) change the work, never the
+// answer: with and without them every case gives the same legs and times to
+// the bit, and the same expansions. The paper's mission does defer edges.
+TEST(Regression, DeferredEdgesGiveTheSameRoutesBitForBit) {
+  if (std::getenv("AUVPLAN_REGRESSION_WRITE")) GTEST_SKIP();
+  std::vector<Case> cases = shipped_cases();
+  for (Case& c : random_cases(auvplan::testing::test_seed())) cases.push_back(std::move(c));
+  std::uint64_t deferred = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Planner planner(c.mission);
+    PlanRequest request;
+    request.refine = c.refine;
+    request.explain = false;
+    const PlanResult with = planner.plan(request);
+    request.provisional_margin = 0.0;
+    const PlanResult without = planner.plan(request);
+    EXPECT_EQ(describe(c, with), describe(c, without));  // %.17g: to the bit
+    EXPECT_EQ(with.stats.nodes_expanded, without.stats.nodes_expanded);
+    EXPECT_EQ(without.stats.deferred_edges, 0u);
+    EXPECT_LE(with.stats.recosted_edges, with.stats.deferred_edges);
+    if (c.name == "paper-meandering-jet.xml graph") {
+      EXPECT_GT(with.stats.deferred_edges, 0u);
+      EXPECT_LT(with.stats.integration_steps, without.stats.integration_steps);
+    }
+    deferred += with.stats.deferred_edges;
+  }
+  EXPECT_GT(deferred, 0u);
+}
+
 }  // namespace

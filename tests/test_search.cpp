@@ -466,6 +466,104 @@ TEST(SearchLookahead, WindowModeSameOutcomeAndSameWorkHoweverBatchesComplete) {
   EXPECT_GT(wasted, 0u);  // and some of its guesses went stale
 }
 
+// Deferred edges: costed first under a provisional cut-off (the tail's key
+// plus a margin), put back in the queue when past it. Nothing of the outcome
+// may change, with or without the lookahead, in either mode, however an
+// asynchronous executor completes its batches.
+TEST(SearchDeferral, SameOutcomeAsThePlainSearchOnRandomGraphs) {
+  std::uint64_t deferred = 0;
+  std::uint64_t recosted = 0;
+  on_random_searches(test_seed() + 4, [&](RandomInstance& inst, std::span<const double> b,
+                                          const SearchOutcome& plain, std::mt19937_64& rng) {
+    EXPECT_EQ(plain.stats.deferred_edges, 0u);
+    for (const double margin : {0.02, 0.2, 1.0}) {
+      for (const std::size_t lookahead : {1u, 3u}) {
+        for (const auto mode : {auvplan::LookaheadMode::batch, auvplan::LookaheadMode::window}) {
+          SCOPED_TRACE("margin " + std::to_string(margin) + " lookahead " + std::to_string(lookahead) + " " +
+                       auvplan::to_string(mode));
+          const std::uint64_t edges_before = inst.costs.edges;
+          const SearchOutcome out = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                   inst.costs, b, nullptr, lookahead, mode, margin);
+          EXPECT_EQ(out.stats.edges_evaluated, inst.costs.edges - edges_before);
+          DelayedCosts delayed(inst.costs, rng());
+          const SearchOutcome async = auvplan::time_dependent_search(inst.graph, inst.start, inst.goal, inst.depart,
+                                                                     delayed, b, nullptr, lookahead, mode, margin);
+          EXPECT_EQ(delayed.pending(), 0u);
+          for (const SearchOutcome* o : {&out, &async}) {
+            ASSERT_EQ(o->status, plain.status);
+            EXPECT_EQ(o->nodes, plain.nodes);
+            EXPECT_EQ(o->times, plain.times);  // bit for bit
+            EXPECT_EQ(o->profiles, plain.profiles);
+            EXPECT_EQ(o->stats.nodes_expanded, plain.stats.nodes_expanded);
+            EXPECT_LE(o->stats.recosted_edges, o->stats.edges_evaluated);
+          }
+          // Deferral is the search's decision, not the executor's timing.
+          EXPECT_EQ(async.stats.deferred_edges, out.stats.deferred_edges);
+          EXPECT_EQ(async.stats.recosted_edges, out.stats.recosted_edges);
+          EXPECT_EQ(async.stats.edges_evaluated, out.stats.edges_evaluated);
+          if (b.empty()) {
+            EXPECT_EQ(out.stats.deferred_edges, 0u);  // Dijkstra: no start bound, no margin
+          }
+          deferred += out.stats.deferred_edges;
+          recosted += out.stats.recosted_edges;
+          if (out.status == SearchStatus::ok) check_outcome(inst.graph, inst.costs, out, inst.start, inst.goal, inst.depart);
+        }
+      }
+    }
+  });
+  EXPECT_GT(deferred, 300u);  // exercised
+  EXPECT_GT(recosted, 100u);
+}
+
+// A deferred edge that matters: 1 -> 4 is past the provisional cut-off when 1
+// is expanded, and 1 -> 3 -> 4 reaches 4 at the same time first. The plain
+// search keeps 1 as 4's predecessor (its relaxation came first); the deferred
+// edge, costed again later, must win the tie the same way.
+TEST(SearchDeferral, ADeferredEdgeThatLaterMattersIsCostedAgainAndKeepsThePlainSearchsTie) {
+  TestGraph g(5);
+  TestCosts c;
+  c.honour_cutoff = true;
+  const auto constant = [](double a, int profile) {
+    EdgeFunction f;
+    f.a = a;
+    f.profile = profile;
+    return f;
+  };
+  g.add_edge(0, 1);
+  c.set(0, 1, constant(1.0, 1));  // arrives at 1
+  g.add_edge(1, 4);
+  c.set(1, 4, constant(5.0, 2));  // arrives at 6
+  g.add_edge(1, 3);
+  c.set(1, 3, constant(1.0, 3));  // arrives at 2
+  g.add_edge(3, 4);
+  c.set(3, 4, constant(4.0, 4));  // also arrives at 6
+  g.add_edge(4, 2);
+  c.set(4, 2, constant(1.0, 5));  // 6 -> 7
+  // Consistent: h(u) <= cost(u, v) + h(v) on every edge.
+  const std::vector<double> bounds{4.0, 3.2, 0.0, 4.0, 1.0};
+  const SearchOutcome plain = auvplan::time_dependent_search(g, 0, 2, 0.0, c, bounds);
+  EXPECT_EQ(plain.nodes, (std::vector<NodeId>{0, 1, 4, 2}));
+  EXPECT_EQ(plain.times, (std::vector<double>{0.0, 1.0, 6.0, 7.0}));
+  EXPECT_EQ(plain.stats.deferred_edges, 0u);
+  // Margin 0.25: settling 1 (arrival 1, bound 3.2 of 4) extrapolates the goal
+  // to 1 * 4 / 0.8 * 1.25 = 6.25, so 1 -> 4 is costed under 6.25 - 1 (past:
+  // deferred at key 6.25) and 1 -> 3 under 2.25; 3 (key 6) is settled first
+  // and relaxes 4 at 6; then 1 -> 4 again, under 6: the same 6, the earlier
+  // relaxation's.
+  for (const std::size_t lookahead : {1u, 2u}) {
+    SCOPED_TRACE("lookahead " + std::to_string(lookahead));
+    const SearchOutcome out =
+        auvplan::time_dependent_search(g, 0, 2, 0.0, c, bounds, nullptr, lookahead, auvplan::LookaheadMode::batch, 0.25);
+    check_outcome(g, c, out, 0, 2, 0.0);
+    EXPECT_EQ(out.nodes, plain.nodes);
+    EXPECT_EQ(out.times, plain.times);
+    EXPECT_EQ(out.profiles, (std::vector<int>{-1, 1, 2, 5}));
+    EXPECT_EQ(out.stats.nodes_expanded, plain.stats.nodes_expanded);
+    EXPECT_EQ(out.stats.deferred_edges, 1u);
+    EXPECT_EQ(out.stats.recosted_edges, 1u);
+  }
+}
+
 TEST(SearchBruteForce, HandPickedTimeDependenceMakesTheLongerPathFaster) {
   // 0 -> 1 -> 2 is quick but 1 -> 2 is a ferry that just left; 0 -> 3 -> 2 is
   // slower per edge but catches the next one. A static search would get it wrong.
@@ -580,7 +678,8 @@ void check_stats(const Planner& planner, const PlanResult& r) {
   EXPECT_GT(r.stats.edges_evaluated, 0u);
   EXPECT_GT(r.stats.integration_steps, 0u);
   EXPECT_EQ(r.stats.profile_evaluations, r.stats.edges_evaluated * planner.profiles().size());
-  EXPECT_LE(r.stats.dispatch_rounds, r.stats.nodes_expanded);
+  // One batch per expansion, and perhaps one per group of deferred edges costed again.
+  EXPECT_LE(r.stats.dispatch_rounds, r.stats.nodes_expanded + r.stats.recosted_edges);
   EXPECT_GT(r.stats.dispatch_rounds, 0u);
   EXPECT_LE(r.stats.nodes_expanded, r.stats.grid_nodes);
   EXPECT_EQ(r.stats.algorithm, auvplan::to_string(planner.mission().search.algorithm));

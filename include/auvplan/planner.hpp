@@ -37,6 +37,8 @@ struct PlanStats {
   int lookahead = 1;                  // expansions costed per batch (parallel.hpp)
   std::string lookahead_mode = "batch";  // "batch" | "window" (search.hpp)
   std::uint64_t lookahead_hits = 0;   // expansions whose costs came from an earlier batch
+  std::uint64_t deferred_edges = 0;   // edges past a provisional cut-off, put back in the queue (search.hpp)
+  std::uint64_t recosted_edges = 0;   // deferred edges costed again
   std::uint64_t grid_nodes = 0;
   std::uint64_t nodes_dropped = 0;  // grid vertices on land, outside the data or outside the lon/lat region
   std::string algorithm;
@@ -139,6 +141,9 @@ struct EvaluateOptions {
 };
 
 /// Optional knobs of one planning call.
+/// What plan() uses unless told otherwise (see PlanRequest).
+inline constexpr double default_provisional_margin = 0.05;
+
 struct PlanRequest {
   std::optional<double> depart_time;  // overrides the mission's start time (time units)
   std::optional<Vec2> start;          // overrides the mission's start position (length units)
@@ -146,6 +151,10 @@ struct PlanRequest {
   SearchProgress* progress = nullptr;    // told how far the search has got
   bool explain = true;                   // no route: find the reason (diagnose.hpp; a second search)
   std::optional<bool> refine;            // overrides the mission's <search refine>
+  /// The provisional cut-off's margin (a fraction of the start's lower bound,
+  /// dimensionless; 0: off), time_dependent_search in search.hpp. The route
+  /// and times do not depend on it, only the work.
+  double provisional_margin = default_provisional_margin;
   /// More starting routes for the refinement (frame coordinates, each from the
   /// plan's start to the goal; others are ignored): e.g. the rest of the route
   /// being flown when replanning, so the new route is never slower than it.

@@ -108,6 +108,8 @@ struct SearchStats {
   std::uint64_t edges_evaluated = 0;  // edges costed
   std::uint64_t batches = 0;         // batches handed to EdgeCostBatch (evaluate or submit)
   std::uint64_t speculative_hits = 0;  // expansions served by a lookahead evaluation
+  std::uint64_t deferred_edges = 0;    // edges past a provisional cut-off, put back in the queue
+  std::uint64_t recosted_edges = 0;    // deferred edges costed again when their entry came up
 };
 
 enum class SearchStatus { ok, no_route };
@@ -131,12 +133,19 @@ struct SearchOutcome {
 /// cut-off only by being reported infeasible when its arrival would exceed
 /// it; the number of batches and of edges costed depend on it and on `mode`
 /// (never on the timing of an asynchronous executor).
+/// `provisional_margin` > 0 (dimensionless, a fraction of the start's lower
+/// bound; A* only) costs an edge first under a provisional cut-off, the tail's
+/// key plus that margin (minus the head's bound), and an edge past it is put
+/// back in the queue at that key and costed again only if the search gets
+/// there before the goal: the outcome is the same, the work smaller where the
+/// cut-off would otherwise be infinite (docs/design.md, "Deferred edges").
 [[nodiscard]] SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, NodeId goal,
                                                   double depart, EdgeCostBatch& costs,
                                                   std::span<const double> lower_bound_to_goal = {},
                                                   SearchProgress* progress = nullptr,
                                                   std::size_t lookahead = 1,
-                                                  LookaheadMode mode = LookaheadMode::batch);
+                                                  LookaheadMode mode = LookaheadMode::batch,
+                                                  double provisional_margin = 0.0);
 
 [[nodiscard]] const char* to_string(SearchAlgorithm algorithm) noexcept;
 [[nodiscard]] const char* to_string(SearchStatus status) noexcept;

@@ -204,7 +204,7 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   const auto t_search = std::chrono::steady_clock::now();
   const SearchOutcome found =
       time_dependent_search(*grid, grid->start(), grid->goal(), depart, *executor, bounds, request.progress,
-                            static_cast<std::size_t>(lookahead), lookahead_mode);
+                            static_cast<std::size_t>(lookahead), lookahead_mode, request.provisional_margin);
   const double search_seconds = seconds_since(t_search);
   executor->end_search();
 
@@ -220,6 +220,8 @@ PlanResult Planner::plan(const PlanRequest& request) const {
   result.stats.lookahead = lookahead;
   result.stats.lookahead_mode = to_string(lookahead_mode);
   result.stats.lookahead_hits = found.stats.speculative_hits;
+  result.stats.deferred_edges = found.stats.deferred_edges;
+  result.stats.recosted_edges = found.stats.recosted_edges;
   result.stats.executor = to_string(executor->config().kind);
   result.stats.level = to_string(executor->config().level);
   result.stats.workers = executor->config().kind == ExecutorKind::serial ? 1 : executor->config().workers;

@@ -122,6 +122,8 @@ std::string result_xml(const PlanResult& r) {
   set(stats, "lookahead", r.stats.lookahead);
   set(stats, "lookahead_mode", r.stats.lookahead_mode);
   set(stats, "lookahead_hits", r.stats.lookahead_hits);
+  set(stats, "deferred_edges", r.stats.deferred_edges);
+  set(stats, "recosted_edges", r.stats.recosted_edges);
   set(stats, "search_seconds", r.stats.search_seconds);
   set(stats, "refine_seconds", r.stats.refine_seconds);
   set(stats, "refine_evaluations", r.stats.refine_evaluations);
@@ -301,6 +303,8 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
                 {"lookahead", r.stats.lookahead},
                 {"lookahead_mode", r.stats.lookahead_mode},
                 {"lookahead_hits", r.stats.lookahead_hits},
+                {"deferred_edges", r.stats.deferred_edges},
+                {"recosted_edges", r.stats.recosted_edges},
                 {"search_seconds", r.stats.search_seconds},
                 {"refine_seconds", r.stats.refine_seconds},
                 {"refine_evaluations", r.stats.refine_evaluations},

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 #include <utility>
@@ -11,11 +12,25 @@ namespace {
 
 struct QueueEntry {
   double key;     // arrival time (+ lower bound for A*)
-  NodeId node;
-  // Ties on the key go to the lower node id, so the order is deterministic.
+  NodeId node;    // the node, or the head of a deferred edge
+  std::uint32_t deferred = 0;  // 0: the node's entry; else 1 + the deferred edge's index
+  // Ties on the key go to deferred edges first (in the order they were put
+  // back: one may still lower a node of that key), then to the lower node id,
+  // so the order is total and deterministic.
   friend bool operator>(const QueueEntry& a, const QueueEntry& b) noexcept {
-    return a.key > b.key || (a.key == b.key && a.node > b.node);
+    if (a.key != b.key) return a.key > b.key;
+    if ((a.deferred == 0) != (b.deferred == 0)) return a.deferred == 0;
+    return a.deferred == 0 ? a.node > b.node : a.deferred > b.deferred;
   }
+};
+
+// An edge whose cost came back past a provisional cut-off: every arrival
+// through it is later than `cutoff`.
+struct DeferredEdge {
+  NodeId from;
+  NodeId to;
+  double cutoff;
+  std::uint64_t order;  // of the relaxation it stands for (ties: the earlier one wins)
 };
 
 // Expansions evaluated ahead of time: the out-edges of a node that was near
@@ -24,6 +39,7 @@ struct QueueEntry {
 struct SpeculativeExpansion {
   double depart = 0.0;
   std::vector<NodeId> heads;
+  std::vector<double> cutoffs;  // each head's task cut-off (perhaps a provisional one)
   std::vector<EdgeCost> costs;
   EdgeCostBatch::Ticket ticket = 0;
   bool submitted = false;  // window mode: costs arrive through `ticket`
@@ -36,7 +52,8 @@ static_assert(std::is_nothrow_move_constructible_v<SpeculativeExpansion>);
 
 SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, NodeId goal, double depart,
                                     EdgeCostBatch& costs, std::span<const double> lower_bound_to_goal,
-                                    SearchProgress* progress, std::size_t lookahead, LookaheadMode mode) {
+                                    SearchProgress* progress, std::size_t lookahead, LookaheadMode mode,
+                                    double provisional_margin) {
   const std::size_t n = graph.node_count();
   if (start >= n || goal >= n) throw Error(ErrorCode::internal, "search: start or goal is not a node");
   if (!lower_bound_to_goal.empty() && lower_bound_to_goal.size() != n) {
@@ -69,6 +86,40 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
   // the goal's tentative arrival (bounds are consistent), so an edge's cost
   // need not be known beyond it. It only decreases as the search goes on.
   const auto cutoff_for = [&](NodeId v) { return std::min(arrival[v], arrival[goal] - bound(v)); };
+  // Deferred edges. Until the goal has an arrival, cut-offs are mostly
+  // infinite, and integrations that run into a stall go on to the smallest
+  // step. So edges are costed first under a provisional cut-off,
+  // min(cutoff_for(v), level - bound(v)), `level` a guess at the goal's
+  // arrival; an edge past it (while it is below the true cut-off) goes back
+  // into the queue at key cut-off + bound(v). No arrival through it has a
+  // smaller key, so it is costed again only if the search gets there before
+  // the goal, and the labels of the nodes settled are those of the plain
+  // search, whatever the level (docs/design.md, "Deferred edges"). The level:
+  // the least arrival extrapolated from a settled node's progress on the
+  // bound, depart + (arrival - depart) * h0 / (h0 - h) * (1 + margin), at
+  // least the queue's key plus margin * h0; no guess any more once the search
+  // reaches a deferred edge (the goal is later than guessed).
+  const double h0 = bound(start);
+  const bool defer = provisional_margin > 0.0 && std::isfinite(provisional_margin) && h0 > 0.0 && std::isfinite(h0);
+  constexpr double least_progress = 0.05;  // of h0: nearer the start the extrapolation says little
+  bool guessing = defer;
+  double estimate = infeasible_time;
+  double level = infeasible_time;
+  const auto task_cutoff = [&](NodeId v) {
+    const double c = cutoff_for(v);
+    return defer ? std::min(c, level - bound(v)) : c;
+  };
+  // Relaxations are ranked by (settlement of the tail, index of the edge in
+  // its expansion): a deferred edge relaxes late, and on an exact tie of
+  // arrivals the label must still be the one the plain search keeps, that of
+  // the relaxation it made first.
+  std::vector<std::uint64_t> order_of(n, ~std::uint64_t{0});
+  std::uint64_t settle_count = 0;
+  const auto order_at = [](std::uint64_t settled_as, std::size_t k) {
+    return (settled_as << 32) | static_cast<std::uint64_t>(k);
+  };
+  std::vector<DeferredEdge> deferred;
+  std::vector<std::uint32_t> recosting;
 
   SearchOutcome outcome;
   std::vector<NodeId> heads(graph.max_out_degree());
@@ -81,24 +132,68 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
   std::vector<QueueEntry> peeked;
   std::vector<std::pair<std::int32_t, std::size_t>> batch_slots;  // (slot, first task) of this batch
 
-  const auto add_tasks = [&](NodeId u, std::vector<NodeId>* keep_heads) {
+  const auto add_tasks = [&](NodeId u, SpeculativeExpansion* keep) {
     const std::size_t degree = graph.out_edges(u, heads);
     for (std::size_t k = 0; k < degree; ++k) {
       const NodeId v = heads[k];
       if (settled[v]) continue;
-      tasks.push_back({u, v, arrival[u], cutoff_for(v)});
-      if (keep_heads) keep_heads->push_back(v);
+      tasks.push_back({u, v, arrival[u], task_cutoff(v)});
+      if (keep) {
+        keep->heads.push_back(v);
+        keep->cutoffs.push_back(tasks.back().cutoff);
+      }
     }
   };
-  const auto relax = [&](NodeId u, NodeId v, const EdgeCost& c) {
-    // The filter matters only for speculative costs, evaluated under a larger
-    // cutoff: a cost past today's cutoff is what the search would have seen
-    // as infeasible.
-    if (c.profile >= 0 && c.arrive <= cutoff_for(v) && c.arrive < arrival[v]) {
-      arrival[v] = c.arrive;
-      predecessor[v] = u;
-      profile[v] = c.profile;
-      push({c.arrive + bound(v), v});
+  // `cutoff`: the one the cost was computed under.
+  const auto relax = [&](NodeId u, NodeId v, const EdgeCost& c, double cutoff, std::uint64_t order) {
+    if (c.profile >= 0) {
+      // The filter matters only for costs evaluated under a larger cut-off
+      // (speculative ones): a cost past today's cut-off is what the search
+      // would have seen as infeasible.
+      if (c.arrive <= cutoff_for(v) && (c.arrive < arrival[v] || (c.arrive == arrival[v] && order < order_of[v]))) {
+        const bool earlier = c.arrive < arrival[v];
+        arrival[v] = c.arrive;
+        predecessor[v] = u;
+        profile[v] = c.profile;
+        order_of[v] = order;
+        if (earlier) push({c.arrive + bound(v), v});
+      }
+    } else if (defer && cutoff < cutoff_for(v)) {
+      // Past a provisional cut-off only: it may still matter.
+      deferred.push_back({u, v, cutoff, order});
+      push({cutoff + bound(v), v, static_cast<std::uint32_t>(deferred.size())});
+      ++outcome.stats.deferred_edges;
+    }
+  };
+  // Deferred edges at the top of the queue, costed again in one batch (one
+  // that has come up early is merely costed under a larger cut-off).
+  const auto recost_deferred = [&](const QueueEntry& first) {
+    tasks.clear();
+    recosting.clear();
+    // The search has reached the level: the guess was wrong, and from here
+    // on every edge is costed under its true cut-off (so at most twice).
+    guessing = false;
+    level = infeasible_time;
+    const auto take = [&](const QueueEntry& e) {
+      const DeferredEdge& d = deferred[e.deferred - 1];
+      // v settled with a key below this one arrived before d.cutoff; an edge
+      // known past today's true cut-off cannot matter either.
+      if (settled[d.to] || d.cutoff >= cutoff_for(d.to)) return;
+      const double c = task_cutoff(d.to);
+      tasks.push_back({d.from, d.to, arrival[d.from], c});
+      recosting.push_back(e.deferred - 1);
+    };
+    take(first);
+    while (!heap.empty() && heap.front().deferred != 0) take(pop());
+    if (tasks.empty()) return;
+    results.resize(tasks.size());
+    costs.evaluate(tasks, std::span<EdgeCost>(results.data(), tasks.size()));
+    ++outcome.stats.batches;
+    outcome.stats.edges_evaluated += tasks.size();
+    outcome.stats.recosted_edges += tasks.size();
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const DeferredEdge d = deferred[recosting[i]];
+      relax(d.from, d.to, results[i], tasks[i].cutoff, d.order);
     }
   };
   const auto has_current_speculation = [&](NodeId w) {
@@ -138,8 +233,9 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(slot)];
     spec.depart = arrival[w];
     spec.heads.clear();
+    spec.cutoffs.clear();
     tasks.clear();
-    add_tasks(w, &spec.heads);
+    add_tasks(w, &spec);
     spec.costs.resize(tasks.size());
     spec.submitted = false;
     if (!tasks.empty()) {
@@ -159,6 +255,11 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
     std::size_t taken = 0;
     while (taken + 1 < lookahead && looked < 4 * lookahead && !heap.empty()) {
       const QueueEntry e = pop();
+      if (e.deferred != 0) {  // costed when it comes up; the nodes behind it are still the likely next
+        peeked.push_back(e);
+        ++looked;
+        continue;
+      }
       const NodeId w = e.node;
       if (settled[w] || e.key != arrival[w] + bound(w)) continue;  // would be skipped anyway
       peeked.push_back(e);
@@ -197,10 +298,23 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
   push({depart + bound(start), start});
   while (!heap.empty()) {
     const QueueEntry top = pop();
+    if (top.deferred != 0) {
+      recost_deferred(top);
+      continue;
+    }
     const NodeId u = top.node;
     if (settled[u]) continue;
     settled[u] = 1;
     if (u == goal) break;
+    const std::uint64_t seq = ++settle_count;
+    if (guessing) {
+      const double gained = h0 - bound(u);
+      if (gained >= least_progress * h0) {
+        estimate = std::min(estimate, depart + (arrival[u] - depart) * (h0 / gained) * (1.0 + provisional_margin));
+      }
+      // Never below the queue's key: the goal cannot come earlier than that.
+      if (estimate < infeasible_time) level = std::max(estimate, top.key + provisional_margin * h0);
+    }
     ++outcome.stats.nodes_expanded;
     if (progress && (outcome.stats.nodes_expanded & 63u) == 0) progress->on_progress(outcome.stats.nodes_expanded, n);
 
@@ -217,7 +331,7 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
       if (spec.submitted) costs.wait(spec.ticket);
       spec.submitted = false;
       for (std::size_t k = 0; k < spec.heads.size(); ++k) {
-        if (!settled[spec.heads[k]]) relax(u, spec.heads[k], spec.costs[k]);
+        if (!settled[spec.heads[k]]) relax(u, spec.heads[k], spec.costs[k], spec.cutoffs[k], order_at(seq, k));
       }
       release_slot(u);
       continue;
@@ -230,7 +344,7 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
       if (spec.depart == arrival[u]) {
         ++outcome.stats.speculative_hits;
         for (std::size_t k = 0; k < spec.heads.size(); ++k) {
-          if (!settled[spec.heads[k]]) relax(u, spec.heads[k], spec.costs[k]);
+          if (!settled[spec.heads[k]]) relax(u, spec.heads[k], spec.costs[k], spec.cutoffs[k], order_at(seq, k));
         }
         continue;
       }
@@ -246,8 +360,9 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
       SpeculativeExpansion& spec = speculations[static_cast<std::size_t>(slot)];
       spec.depart = arrival[w];
       spec.heads.clear();
+      spec.cutoffs.clear();
       batch_slots.push_back({slot, tasks.size()});
-      add_tasks(w, &spec.heads);
+      add_tasks(w, &spec);
       speculation_of[w] = slot;
     });
     if (tasks.empty()) continue;
@@ -260,7 +375,7 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
       spec.costs.assign(results.begin() + static_cast<std::ptrdiff_t>(first),
                         results.begin() + static_cast<std::ptrdiff_t>(first + spec.heads.size()));
     }
-    for (std::size_t k = 0; k < own; ++k) relax(u, tasks[k].to, results[k]);
+    for (std::size_t k = 0; k < own; ++k) relax(u, tasks[k].to, results[k], tasks[k].cutoff, order_at(seq, k));
   }
   // Window batches still in flight write into `speculations`: let them land.
   for (SpeculativeExpansion& spec : speculations) {
