@@ -151,9 +151,9 @@ struct PlanRequest {
   SearchProgress* progress = nullptr;    // told how far the search has got
   bool explain = true;                   // no route: find the reason (diagnose.hpp; a second search)
   std::optional<bool> refine;            // overrides the mission's <search refine>
-  /// The provisional cut-off's margin (a fraction of the start's lower bound,
-  /// dimensionless; 0: off), time_dependent_search in search.hpp. The route
-  /// and times do not depend on it, only the work.
+  /// The search's provisional cut-off: the slack of its guess at the goal's
+  /// arrival (dimensionless; 0: no deferred edges), time_dependent_search in
+  /// search.hpp. The route and times do not depend on it, only the work.
   double provisional_margin = default_provisional_margin;
   /// More starting routes for the refinement (frame coordinates, each from the
   /// plan's start to the goal; others are ignored): e.g. the rest of the route

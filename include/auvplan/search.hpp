@@ -133,12 +133,13 @@ struct SearchOutcome {
 /// cut-off only by being reported infeasible when its arrival would exceed
 /// it; the number of batches and of edges costed depend on it and on `mode`
 /// (never on the timing of an asynchronous executor).
-/// `provisional_margin` > 0 (dimensionless, a fraction of the start's lower
-/// bound; A* only) costs an edge first under a provisional cut-off, the tail's
-/// key plus that margin (minus the head's bound), and an edge past it is put
-/// back in the queue at that key and costed again only if the search gets
-/// there before the goal: the outcome is the same, the work smaller where the
-/// cut-off would otherwise be infinite (docs/design.md, "Deferred edges").
+/// `provisional_margin` > 0 (dimensionless; A* only) costs edges first under a
+/// provisional cut-off, a guess at the goal's arrival (extrapolated from the
+/// settled nodes, times 1 + margin) minus the head's bound; an edge past it is
+/// put back in the queue and costed again only if the search gets there
+/// before the goal. The outcome (route, times, profiles, expansions) is the
+/// same; the work is smaller where cut-offs would otherwise be infinite
+/// (docs/design.md, "Deferred edges"). 0: off.
 [[nodiscard]] SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, NodeId goal,
                                                   double depart, EdgeCostBatch& costs,
                                                   std::span<const double> lower_bound_to_goal = {},
