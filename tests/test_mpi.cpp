@@ -63,7 +63,7 @@ void expect_same_route(const nlohmann::json& expected, const nlohmann::json& act
 // or when their answers came.
 void expect_same_work(const nlohmann::json& expected, const nlohmann::json& actual) {
   for (const char* key : {"lookahead", "lookahead_mode", "lookahead_hits", "edges_evaluated", "profile_evaluations",
-                          "integration_steps"}) {
+                          "integration_steps", "deferred_edges", "recosted_edges"}) {
     EXPECT_EQ(actual.at("stats").at(key), expected.at("stats").at(key)) << key;
   }
 }

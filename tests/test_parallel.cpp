@@ -68,6 +68,8 @@ void expect_identical(const PlanResult& a, const PlanResult& b) {
   EXPECT_EQ(a.stats.edges_evaluated, b.stats.edges_evaluated);
   EXPECT_EQ(a.stats.profile_evaluations, b.stats.profile_evaluations);
   EXPECT_EQ(a.stats.integration_steps, b.stats.integration_steps);
+  EXPECT_EQ(a.stats.deferred_edges, b.stats.deferred_edges);  // decided by the search alone
+  EXPECT_EQ(a.stats.recosted_edges, b.stats.recosted_edges);
 }
 
 PlanResult plan_with(const Planner& planner, ExecutorKind kind, ParallelLevel level, int workers,
