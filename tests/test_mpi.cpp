@@ -136,6 +136,48 @@ TEST_F(Mpi, HybridAndSleepingWorkersGiveTheSameRoute) {
                                       "--lookahead", "2"}));
 }
 
+// The number after `what` in every line of `text` that contains `rank` (0 if none).
+std::uint64_t profile_sum(const std::string& text, const std::string& rank, const std::string& what) {
+  std::uint64_t sum = 0;
+  std::size_t at = 0;
+  while ((at = text.find(rank, at)) != std::string::npos) {
+    const std::size_t line_end = text.find('\n', at);
+    const std::string line = text.substr(at, line_end == std::string::npos ? std::string::npos : line_end - at);
+    const std::size_t w = line.find(" " + what);
+    if (w != std::string::npos) {
+      const std::size_t start = line.rfind(' ', w - 1);
+      sum += std::stoull(line.substr(start + 1, w - start - 1));
+    }
+    at = line_end == std::string::npos ? text.size() : line_end;
+  }
+  return sum;
+}
+
+// The default expansion level (a window of 4) deals each batch in a few
+// bundles by estimated cost, not one message per edge; the route and the work
+// stay the serial window's, and AUVPLAN_MPI_PROFILE's report adds up: every
+// bundle the master sent was computed by exactly one worker.
+TEST_F(Mpi, CostBundlesGiveTheSerialWorkInFewerMessagesAndTheProfileAddsUp) {
+  // The search alone: the refinement's legs are batches of their own.
+  const nlohmann::json serial = serial_json({"--lookahead", "4", "--lookahead-mode", "window", "--refine", "off"});
+  for (const std::vector<std::string>& idle : {std::vector<std::string>{}, std::vector<std::string>{"--idle", "sleep:1"}}) {
+    SCOPED_TRACE(idle.empty() ? "busy" : "sleep:1");
+    std::vector<std::string> args{"plan", mission, "--json", "--executor", "mpi", "--level", "expansion", "--refine", "off"};
+    args.insert(args.end(), idle.begin(), idle.end());
+    const CliRun r = run_command("AUVPLAN_MPI_PROFILE=1 timeout 300 mpirun --oversubscribe --bind-to none -np 3 " +
+                                     quote(AUVPLAN_CLI_PATH),
+                                 args);
+    expect_same_plan(serial, r);
+    const std::uint64_t sent = profile_sum(r.err, "mpi-profile master:", "bundles");
+    const std::uint64_t computed = profile_sum(r.err, "mpi-profile worker", "bundles");
+    const auto edges = serial.at("stats").at("edges_evaluated").get<std::uint64_t>();
+    EXPECT_GT(sent, 0u) << r.err;
+    EXPECT_EQ(sent, computed) << r.err;
+    EXPECT_LT(sent, edges) << r.err;
+    EXPECT_EQ(profile_sum(r.err, "mpi-profile worker", "chunks"), edges) << r.err;  // 20 profiles: one chunk per edge
+  }
+}
+
 // Regression: bundles and results above Open MPI's eager limit (4 KiB in
 // shared memory) used to deadlock, the master blocked sending a worker its
 // next bundle while the worker was blocked sending its result.

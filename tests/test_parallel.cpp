@@ -149,6 +149,54 @@ TEST(WorkSplitter, ExpansionChunksCoverEveryTaskOnceLargestFirst) {
   }
 }
 
+// The MPI master deals a batch in bundles by estimated cost: consecutive
+// chunks, every chunk in exactly one bundle, at least the minimum count, and
+// each bundle stops where the next chunk would overshoot the target by more
+// than half of itself (checked against a brute-force reading of the rule).
+TEST(WorkSplitter, BundlesByCostCoverTheChunksInOrderWithinTheTarget) {
+  std::mt19937_64 rng(test_seed());
+  SCOPED_TRACE("seed " + std::to_string(test_seed()));
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::uint32_t edges = 1 + static_cast<std::uint32_t>(rng() % 40);
+    const std::uint32_t profiles = 1 + static_cast<std::uint32_t>(rng() % 30);
+    const std::uint32_t workers = 1 + static_cast<std::uint32_t>(rng() % 8);
+    std::vector<int> steps(edges);
+    for (int& s : steps) s = static_cast<int>(rng() % 60);  // 0 counts as 1
+    std::vector<parallel::ProfileChunk> chunks;
+    parallel::WorkSplitter::expansion_chunks(steps, profiles, workers, chunks);
+    double total = 0.0;
+    for (const auto& c : chunks) total += static_cast<double>(std::max(1, steps[c.edge])) * c.count;
+    const std::size_t min_chunks = 1 + rng() % 3;
+    const double target = total / static_cast<double>(1 + rng() % 8);
+    std::size_t first = 0;
+    std::size_t bundles = 0;
+    while (first < chunks.size()) {
+      const std::size_t end = parallel::WorkSplitter::bundle_end(steps, chunks, first, min_chunks, target);
+      ASSERT_GT(end, first);
+      ASSERT_LE(end, chunks.size());
+      ASSERT_TRUE(end - first >= min_chunks || end == chunks.size());
+      double cost = 0.0;
+      for (std::size_t i = first; i < end; ++i) {
+        EXPECT_EQ(parallel::WorkSplitter::chunk_cost(steps, chunks[i]),
+                  static_cast<double>(std::max(1, steps[chunks[i].edge])) * chunks[i].count);
+        cost += parallel::WorkSplitter::chunk_cost(steps, chunks[i]);
+      }
+      if (end - first > min_chunks) {  // grown past the minimum: the last one fitted by half
+        const double last = parallel::WorkSplitter::chunk_cost(steps, chunks[end - 1]);
+        EXPECT_LE(cost - 0.5 * last, target);
+      }
+      if (end < chunks.size() && end - first >= min_chunks) {  // the next would not have fitted
+        EXPECT_GT(cost + 0.5 * parallel::WorkSplitter::chunk_cost(steps, chunks[end]), target);
+      }
+      first = end;
+      ++bundles;
+    }
+    // A target of total / k gives about k bundles (each at least half a chunk short of it).
+    EXPECT_GE(bundles, 1u);
+    EXPECT_LE(bundles, chunks.size());
+  }
+}
+
 TEST(Executors, EveryLevelAndWorkerCountMatchesSerialOnThePaperMission) {
   const Planner planner(paper_mission());
   std::map<int, PlanResult> serial;

@@ -36,6 +36,22 @@ void WorkSplitter::expansion_chunks(std::span<const int> edge_steps, std::uint32
   });
 }
 
+double WorkSplitter::chunk_cost(std::span<const int> edge_steps, const ProfileChunk& chunk) {
+  return static_cast<double>(std::max(1, edge_steps[chunk.edge])) * static_cast<double>(chunk.count);
+}
+
+std::size_t WorkSplitter::bundle_end(std::span<const int> edge_steps, std::span<const ProfileChunk> chunks,
+                                     std::size_t first, std::size_t min_chunks, double target_cost) {
+  std::size_t end = std::min(chunks.size(), first + std::max<std::size_t>(1, min_chunks));
+  double cost = 0.0;
+  for (std::size_t i = first; i < end; ++i) cost += chunk_cost(edge_steps, chunks[i]);
+  while (end < chunks.size() && cost + 0.5 * chunk_cost(edge_steps, chunks[end]) <= target_cost) {
+    cost += chunk_cost(edge_steps, chunks[end]);
+    ++end;
+  }
+  return end;
+}
+
 void SplitBatch::prepare(const NodePositions& grid, const EdgeTraverser& traverser, std::span<const EdgeTask> tasks) {
   edges.clear();
   steps.clear();

@@ -4,6 +4,7 @@
 // depend on who computed what). Subclasses only run rounds.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,6 +43,13 @@ class WorkSplitter {
   /// All chunks of the expansion level; `edge_steps[e]` estimates edge e's integration steps.
   static void expansion_chunks(std::span<const int> edge_steps, std::uint32_t profiles, std::uint32_t workers,
                                std::vector<ProfileChunk>& out);
+  /// Estimated cost of a chunk: edge steps (at least 1) x profiles.
+  static double chunk_cost(std::span<const int> edge_steps, const ProfileChunk& chunk);
+  /// The end of the bundle that starts at chunk `first`: at least `min_chunks`
+  /// chunks (fewer only at the end), then more while the bundle's cost stays
+  /// within `target_cost` (a chunk is taken if half of it still fits).
+  static std::size_t bundle_end(std::span<const int> edge_steps, std::span<const ProfileChunk> chunks,
+                                std::size_t first, std::size_t min_chunks, double target_cost);
 };
 
 /// One batch laid out for the workers: its edges, their estimated steps, its

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <sstream>
@@ -40,17 +41,45 @@ enum Tag : int {
 
 constexpr int doubles_per_chunk = 9;
 
+// Bundles per worker a window batch is dealt in (expansion level): one
+// message per chunk (an edge's profiles) cost the master more than the finer
+// balance gained, and the master's messages take CPU from the workers.
+constexpr int bundles_per_worker = 2;
+// Bundles in flight per worker when ranks outnumber cores: enough to cover
+// the master's sleep between probes, few enough that a worker slowed by
+// sharing its core does not sit on work the other could take (32 left one
+// worker idle for a third of the search; docs/parallel.md).
+constexpr int oversubscribed_in_flight = 4;
+
 // The oversubscribed master's sleep between probes (us), after a short spin.
 // Measured on the paper's mission at spacing 0.1 with 2 workers on 2 cores
 // (docs/parallel.md): 10 us sleeps cost 25 % of the search in wake-ups;
 // 100 to 500 us with deep queues are alike and best.
 constexpr long oversubscribed_sleep_us = 200;
 
+// An oversubscribed worker without work (busy idle policy): probes this many
+// times (Open MPI yields the core inside each), then sleeps this long between probes.
+constexpr std::uint64_t oversubscribed_worker_spins = 16;
+constexpr long oversubscribed_worker_sleep_us = 50;
+
 double process_cpu_seconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// AUVPLAN_MPI_PROFILE=1: every rank prints where its time went to stderr
+// when it stops (docs/parallel.md, "Where the time goes").
+bool profiling() {
+  static const bool on = [] {
+    const char* v = std::getenv("AUVPLAN_MPI_PROFILE");
+    return v != nullptr && *v != '\0' && *v != '0';
+  }();
+  return on;
+}
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void send_doubles(const std::vector<double>& data, int destination, int tag) {
@@ -70,12 +99,11 @@ class MpiMaster final : public MpiExecutor {
     // The profiles level deals one bundle per worker per round. Otherwise two
     // bundles in flight hide the master's reply. A master that shares cores
     // with its workers answers late (it sleeps between probes, and it must
-    // wait for a core), so it deals up to 32 bundles per worker: more than a
-    // window of 4 nodes holds (docs/parallel.md).
+    // wait for a core), so it deals a few more (oversubscribed_in_flight).
     if (config_.level == ParallelLevel::profiles) {
       in_flight_limit_ = 1;
     } else {
-      in_flight_limit_ = oversubscribed_ ? 32 : 2;
+      in_flight_limit_ = oversubscribed_ ? oversubscribed_in_flight : 2;
     }
     // Short sleeps must be short: the default 50 us timer slack would add that
     // much latency to every wait (Linux; harmless elsewhere).
@@ -93,9 +121,18 @@ class MpiMaster final : public MpiExecutor {
 
   void begin_search(const NodePositions& nodes) override {
     grid_ = &nodes;
+    if (profiling()) {
+      profile_.search_begin = now_seconds();
+      profile_.cpu_begin = process_cpu_seconds();
+    }
     if (config_.idle.kind == IdlePolicy::Kind::sleep) broadcast(tag_wake);
   }
   void end_search() override {
+    if (profiling() && profile_.search_begin > 0.0) {
+      profile_.search_seconds += now_seconds() - profile_.search_begin;
+      profile_.search_cpu += process_cpu_seconds() - profile_.cpu_begin;
+      profile_.search_begin = 0.0;
+    }
     if (config_.idle.kind == IdlePolicy::Kind::sleep) broadcast(tag_sleep);
   }
 
@@ -106,7 +143,16 @@ class MpiMaster final : public MpiExecutor {
     const auto threads = static_cast<std::uint32_t>(config_.workers) * static_cast<std::uint32_t>(bundle_);
     splitter_.evaluate(*grid_, traverser_, config_.level, threads, threads, tasks, costs,
                        [this](std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
-                              std::span<double> times) { wait(enqueue(edges, chunks, times, {}, nullptr)); });
+                              std::span<double> times) {
+                         // The expansion level's batches go out in bundles by cost, as submitted ones.
+                         round_steps_.clear();
+                         if (config_.level == ParallelLevel::expansion) {
+                           for (const parallel::EdgeJob& e : edges) {
+                             round_steps_.push_back(traverser_.steps_for_length(norm(e.to - e.from)));
+                           }
+                         }
+                         wait(enqueue(edges, chunks, times, {}, nullptr, round_steps_));
+                       });
   }
 
   // The window lookahead's batches: queued and dealt as workers have room;
@@ -124,11 +170,18 @@ class MpiMaster final : public MpiExecutor {
     const auto edges = std::span<const parallel::EdgeJob>(batch->edges);
     const auto chunks = std::span<const parallel::ProfileChunk>(batch->chunks);
     const auto times = std::span<double>(batch->times);
-    return enqueue(edges, chunks, times, costs, std::move(batch));
+    const auto steps = std::span<const int>(batch->steps);
+    return enqueue(edges, chunks, times, costs, std::move(batch), steps);
   }
   void wait(Ticket ticket) override {
     check_usable();
+    if (done(ticket)) return;
+    const double t0 = profiling() ? now_seconds() : 0.0;
     while (!done(ticket)) take_result(true);
+    if (profiling()) {
+      profile_.wait_seconds += now_seconds() - t0;
+      ++profile_.blocking_waits;
+    }
   }
   bool ready(Ticket ticket) override {
     check_usable();
@@ -198,6 +251,15 @@ class MpiMaster final : public MpiExecutor {
   void shutdown() override {
     if (stopped_) return;
     stopped_ = true;
+    if (profiling()) {
+      std::fprintf(stderr,
+                   "mpi-profile master: search %.4f s, waiting %.4f s in %llu waits, %llu sleeps, %llu bundles, "
+                   "%llu tickets, cpu %.4f s (%.4f s in searches)\n",
+                   profile_.search_seconds, profile_.wait_seconds,
+                   static_cast<unsigned long long>(profile_.blocking_waits),
+                   static_cast<unsigned long long>(profile_.sleeps), static_cast<unsigned long long>(profile_.bundles),
+                   static_cast<unsigned long long>(submitted_), process_cpu_seconds(), profile_.search_cpu);
+    }
     broadcast(tag_stop);
     for (int w = 1; w < ranks_; ++w) {
       // Results of an aborted round may still be queued ahead of the answer.
@@ -262,6 +324,7 @@ class MpiMaster final : public MpiExecutor {
       if (!block) return -1;
       ++idle_polls;
       if (oversubscribed_ ? idle_polls > 64 : idle_polls > 20000000) {
+        ++profile_.sleeps;
         std::this_thread::sleep_for(std::chrono::microseconds(idle_polls < 200000 ? oversubscribed_sleep_us : 1000));
       }
       if ((idle_polls & 255u) == 0 && std::chrono::steady_clock::now() > deadline) {
@@ -285,8 +348,10 @@ class MpiMaster final : public MpiExecutor {
     std::span<const parallel::ProfileChunk> chunks;
     std::span<double> times;
     std::span<EdgeCost> costs;
-    std::size_t next = 0;       // first chunk not dealt yet
-    std::size_t remaining = 0;  // chunks not answered yet
+    std::span<const int> steps;  // estimated steps per edge: bundles by cost (empty: bundle_ chunks each)
+    double bundle_cost = 0.0;    // steps x profiles a bundle aims at
+    std::size_t next = 0;        // first chunk not dealt yet
+    std::size_t remaining = 0;   // chunks not answered yet
   };
   // A bundle of chunks [first, end) of one job, in flight to a worker.
   struct Bundle {
@@ -302,8 +367,18 @@ class MpiMaster final : public MpiExecutor {
   }
 
   Ticket enqueue(std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
-                 std::span<double> times, std::span<EdgeCost> costs, std::unique_ptr<parallel::SplitBatch> own) {
-    jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, 0, chunks.size()});
+                 std::span<double> times, std::span<EdgeCost> costs, std::unique_ptr<parallel::SplitBatch> own,
+                 std::span<const int> steps = {}) {
+    double bundle_cost = 0.0;
+    if (!steps.empty()) {
+      // A batch goes out in about bundles_per_worker bundles per worker: one
+      // message per chunk (an edge) cost the master more than the workers'
+      // gain from the finer balance (docs/parallel.md, "Where the time goes").
+      double total = 0.0;
+      for (const parallel::ProfileChunk& c : chunks) total += parallel::WorkSplitter::chunk_cost(steps, c);
+      bundle_cost = total / static_cast<double>(bundles_per_worker * config_.workers);
+    }
+    jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, steps, bundle_cost, 0, chunks.size()});
     const Ticket ticket = first_ticket_ + jobs_.size() - 1;
     if (chunks.empty()) finish(jobs_.back());
     deal();
@@ -334,7 +409,11 @@ class MpiMaster final : public MpiExecutor {
   }
 
   void hand_out(int worker, Job& job, Ticket ticket) {
-    const std::size_t end = std::min(job.chunks.size(), job.next + bundle_);
+    // At least bundle_ chunks (a hybrid rank's threads); by cost when the
+    // job has estimates (chunks are sorted largest first, so later bundles hold more of them).
+    const std::size_t end =
+        job.steps.empty() ? std::min(job.chunks.size(), job.next + bundle_)
+                          : parallel::WorkSplitter::bundle_end(job.steps, job.chunks, job.next, bundle_, job.bundle_cost);
     Bundle bundle{ticket, job.next, end, MPI_REQUEST_NULL, take_buffer()};
     for (std::size_t i = job.next; i < end; ++i) {
       const parallel::ProfileChunk& c = job.chunks[i];
@@ -349,6 +428,7 @@ class MpiMaster final : public MpiExecutor {
               MPI_COMM_WORLD, &bundle.request);
     pending_[static_cast<std::size_t>(worker)].push_back(std::move(bundle));
     job.next = end;
+    ++profile_.bundles;
   }
 
   // Takes in one worker's answer (waiting for it if `block`); false if none
@@ -443,10 +523,21 @@ class MpiMaster final : public MpiExecutor {
   Ticket first_ticket_ = 1;  // ticket of jobs_.front(); 0 is always done
   std::size_t undealt_ = 0;  // jobs_[undealt_] is the first with chunks not dealt yet
   std::vector<double> buffer_;
+  std::vector<int> round_steps_;  // a synchronous round's estimated steps per edge
   std::vector<std::deque<Bundle>> pending_;
   std::vector<int> sweep_busy_;  // per rank: 1 + the departure it plans, 0 when idle
   std::vector<std::vector<double>> spare_buffers_;
   std::vector<std::unique_ptr<parallel::SplitBatch>> spare_batches_;
+  struct Profile {
+    double search_begin = 0.0;
+    double cpu_begin = 0.0;
+    double search_cpu = 0.0;
+    double search_seconds = 0.0;
+    double wait_seconds = 0.0;
+    std::uint64_t blocking_waits = 0;
+    std::uint64_t sleeps = 0;
+    std::uint64_t bundles = 0;
+  } profile_;
 };
 
 // One worker rank.
@@ -455,15 +546,23 @@ class MpiWorker {
   // `planner`: the missions level's (null for <scenarios>); `traversers`:
   // one per scenario (the planner's alone otherwise).
   MpiWorker(const Planner* planner, std::vector<const EdgeTraverser*> traversers, const ExecutorConfig& config,
-            int rank)
+            int rank, bool oversubscribed)
       : planner_(planner), traversers_(std::move(traversers)), config_(config), rank_(rank),
-        sleeping_(config.idle.kind == IdlePolicy::Kind::sleep),
-        arena_(std::max(1, config.threads_per_worker)) {}
+        oversubscribed_(oversubscribed), sleeping_(config.idle.kind == IdlePolicy::Kind::sleep),
+        arena_(std::max(1, config.threads_per_worker)) {
+    if (oversubscribed_) prctl(PR_SET_TIMERSLACK, 1000UL, 0UL, 0UL, 0UL);  // short sleeps stay short
+  }
 
   void serve() {
     for (;;) {
       MPI_Status status;
+      const double t0 = profiling() ? now_seconds() : 0.0;
       MPI_Message message = wait_for_message(status);
+      if (profiling()) {
+        const double idle = now_seconds() - t0;
+        profile_.idle_seconds += idle;
+        if (idle > 20e-6) ++profile_.starved;
+      }
       int count = 0;
       MPI_Get_count(&status, MPI_DOUBLE, &count);
       buffer_.resize(static_cast<std::size_t>(count));
@@ -471,10 +570,36 @@ class MpiWorker {
       switch (status.MPI_TAG) {
         case tag_wake: sleeping_ = false; break;
         case tag_sleep: sleeping_ = config_.idle.kind == IdlePolicy::Kind::sleep; break;
-        case tag_task: guarded([&] { compute_tasks(); }); break;
+        case tag_task: {
+          const double t1 = profiling() ? now_seconds() : 0.0;
+          guarded([&] { compute_tasks(); });
+          if (profiling()) {
+            if (profile_.first_task == 0.0) {
+              profile_.first_task = t1;
+              profile_.cpu_first_task = process_cpu_seconds();
+            }
+            profile_.last_task = now_seconds();
+            profile_.cpu_last_task = process_cpu_seconds();
+            profile_.compute_seconds += profile_.last_task - t1;
+            ++profile_.bundles;
+            profile_.chunks += buffer_.size() / doubles_per_chunk;
+          }
+          break;
+        }
         case tag_mission: guarded([&] { plan_mission(); }); break;
         case tag_stop:
           complete_sends();
+          if (profiling()) {
+            std::fprintf(stderr,
+                         "mpi-profile worker %d: computing %.4f s of %.4f s from first to last task, waiting for work %.4f s "
+                         "(%llu waits over 20 us), "
+                         "%llu bundles, %llu chunks, cpu %.4f s (%.4f s from first to last task)\n",
+                         rank_, profile_.compute_seconds, profile_.last_task - profile_.first_task, profile_.idle_seconds,
+                         static_cast<unsigned long long>(profile_.starved),
+                         static_cast<unsigned long long>(profile_.bundles),
+                         static_cast<unsigned long long>(profile_.chunks), process_cpu_seconds(),
+                         profile_.cpu_last_task - profile_.cpu_first_task);
+          }
           send_doubles({process_cpu_seconds()}, 0, tag_stopped);
           return;
         default: break;
@@ -488,9 +613,22 @@ class MpiWorker {
   // receive need not match the message again.
   MPI_Message wait_for_message(MPI_Status& status) {
     MPI_Message message = MPI_MESSAGE_NULL;
-    if (!sleeping_) {
+    if (!sleeping_ && !oversubscribed_) {
       MPI_Mprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &message, &status);
       return message;
+    }
+    if (!sleeping_) {
+      // Ranks outnumber cores: a spinning worker would take a core from the
+      // other worker and the master (whose next bundle it waits for), so it
+      // spins only briefly, then sleeps between probes (docs/parallel.md).
+      for (std::uint64_t polls = 0;; ++polls) {
+        int flag = 0;
+        MPI_Improbe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &message, &status);
+        if (flag) return message;
+        if (polls > oversubscribed_worker_spins) {
+          std::this_thread::sleep_for(std::chrono::microseconds(oversubscribed_worker_sleep_us));
+        }
+      }
     }
     for (;;) {
       int flag = 0;
@@ -622,6 +760,7 @@ class MpiWorker {
   std::vector<const EdgeTraverser*> traversers_;
   ExecutorConfig config_;
   int rank_;
+  bool oversubscribed_;
   bool sleeping_;
   tbb::task_arena arena_;
   std::uint64_t tasks_done_ = 0;
@@ -634,6 +773,17 @@ class MpiWorker {
   };
   std::deque<Outgoing> outgoing_;
   std::vector<std::vector<double>> spare_results_;
+  struct Profile {
+    double compute_seconds = 0.0;
+    double idle_seconds = 0.0;
+    double first_task = 0.0;
+    double last_task = 0.0;
+    double cpu_first_task = 0.0;
+    double cpu_last_task = 0.0;
+    std::uint64_t starved = 0;
+    std::uint64_t bundles = 0;
+    std::uint64_t chunks = 0;
+  } profile_;
 };
 
 // The scenario executor over MPI (missions with <scenarios>): the robust
@@ -745,7 +895,7 @@ std::unique_ptr<MpiExecutor> make_mpi_executor(const MpiSession& session, const 
 }
 
 void serve_mpi_worker(const MpiSession& session, const Planner& planner, const ExecutorConfig& config) {
-  MpiWorker worker(&planner, {&planner.traverser()}, config, session.rank());
+  MpiWorker worker(&planner, {&planner.traverser()}, config, session.rank(), session.oversubscribed());
   worker.serve();
 }
 
@@ -764,7 +914,7 @@ std::unique_ptr<MpiScenarioExecutor> make_mpi_scenario_executor(const MpiSession
 
 void serve_mpi_scenario_worker(const MpiSession& session, std::vector<const EdgeTraverser*> traversers,
                                const ExecutorConfig& config) {
-  MpiWorker worker(nullptr, std::move(traversers), config, session.rank());
+  MpiWorker worker(nullptr, std::move(traversers), config, session.rank(), session.oversubscribed());
   worker.serve();
 }
 
