@@ -10,7 +10,11 @@ medians of where the MPI ranks' time went (AUVPLAN_MPI_PROFILE=1, see
 docs/parallel.md, "Where the time goes"). Extra arguments after `--` go to
 the MPI run only (e.g. -- --lookahead 4).
 
-Usage: bench/mpi_speedup.py [--repeats 5] [--ranks 3] [--spacing 0.1] [--profile] [-- EXTRA...]
+With --baseline-binary B (an auvplan built from another commit) B's MPI run
+is interleaved too, for a before/after at the same load.
+
+Usage: bench/mpi_speedup.py [--repeats 5] [--ranks 3] [--spacing 0.1] [--profile] [--baseline-binary B]
+       [-- EXTRA...]
 """
 import argparse
 import json
@@ -73,6 +77,7 @@ def main():
     ap.add_argument("--spacing", type=float, default=0.1, help="grid spacing (the mission's units)")
     ap.add_argument("--profile", action="store_true", help="report where the MPI ranks' time went")
     ap.add_argument("--binary", default=str(ROOT / "build/ci/bin/auvplan"))
+    ap.add_argument("--baseline-binary", help="another build's auvplan: its MPI run is interleaved too")
     args = ap.parse_args(argv)
 
     tmp = Path(tempfile.mkdtemp(prefix="auvplan-mpi-speedup-"))
@@ -86,12 +91,20 @@ def main():
     env = dict(MPI_ENV, AUVPLAN_MPI_PROFILE="1") if args.profile else MPI_ENV
     mpi_cmd = mpi + base + ["--executor", "mpi", "--level", "expansion", *extra]
 
-    serial_t, mpi_t, loads, profiles = [], [], [], []
+    base_cmd = None
+    if args.baseline_binary:
+        base_cmd = [args.baseline_binary if c == args.binary else c for c in mpi_cmd]
+    serial_t, mpi_t, base_t, loads, profiles = [], [], [], [], []
     reference = None
     for i in range(args.repeats):
         l0 = load()
         s, _ = run(base)
         m, err = run(mpi_cmd, env)
+        if base_cmd:
+            b, _ = run(base_cmd, MPI_ENV)
+            if b["arrival_time"] != s["arrival_time"]:
+                sys.exit("the baseline's MPI route differs from the serial one")
+            base_t.append(b["stats"]["search_seconds"])
         loads.append(l0)
         if reference is None:
             reference = s
@@ -101,6 +114,8 @@ def main():
         mpi_t.append(m["stats"]["search_seconds"])
         line = (f"run {i + 1}: load {l0:5.2f}  serial {serial_t[-1]:.3f} s  MPI {mpi_t[-1]:.3f} s  "
                 f"speed-up {serial_t[-1] / mpi_t[-1]:.2f}")
+        if base_t:
+            line += f"  baseline MPI {base_t[-1]:.3f} s ({serial_t[-1] / base_t[-1]:.2f})"
         if args.profile:
             p = parse_profile(err)
             profiles.append(p)
@@ -116,6 +131,9 @@ def main():
           f"MPI extra args {' '.join(extra) or '(defaults)'}")
     print(f"median of {args.repeats}: serial {s_med:.3f} s  MPI {m_med:.3f} s  speed-up {s_med / m_med:.2f}  "
           f"(load average {min(loads):.2f}-{max(loads):.2f})")
+    if base_t:
+        b_med = statistics.median(base_t)
+        print(f"baseline binary's MPI {b_med:.3f} s  speed-up {s_med / b_med:.2f}")
     if profiles:
         med = lambda key: statistics.median(p[key] for p in profiles)
         wmed = lambda key: statistics.median(sum(p[key]) / max(1, len(p[key])) for p in profiles)
