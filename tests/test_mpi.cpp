@@ -160,9 +160,11 @@ std::uint64_t profile_sum(const std::string& text, const std::string& rank, cons
 TEST_F(Mpi, CostBundlesGiveTheSerialWorkInFewerMessagesAndTheProfileAddsUp) {
   // The search alone: the refinement's legs are batches of their own.
   const nlohmann::json serial = serial_json({"--lookahead", "4", "--lookahead-mode", "window", "--refine", "off"});
-  for (const std::vector<std::string>& idle : {std::vector<std::string>{}, std::vector<std::string>{"--idle", "sleep:1"}}) {
+  const std::vector<std::vector<std::string>> idles{{}, {"--idle", "sleep:1"}};
+  for (const std::vector<std::string>& idle : idles) {
     SCOPED_TRACE(idle.empty() ? "busy" : "sleep:1");
-    std::vector<std::string> args{"plan", mission, "--json", "--executor", "mpi", "--level", "expansion", "--refine", "off"};
+    std::vector<std::string> args{"plan", mission, "--json", "--executor", "mpi", "--level", "expansion",
+                                  "--refine", "off"};
     args.insert(args.end(), idle.begin(), idle.end());
     const CliRun r = run_command("AUVPLAN_MPI_PROFILE=1 timeout 300 mpirun --oversubscribe --bind-to none -np 3 " +
                                      quote(AUVPLAN_CLI_PATH),

@@ -411,9 +411,9 @@ class MpiMaster final : public MpiExecutor {
   void hand_out(int worker, Job& job, Ticket ticket) {
     // At least bundle_ chunks (a hybrid rank's threads); by cost when the
     // job has estimates (chunks are sorted largest first, so later bundles hold more of them).
-    const std::size_t end =
-        job.steps.empty() ? std::min(job.chunks.size(), job.next + bundle_)
-                          : parallel::WorkSplitter::bundle_end(job.steps, job.chunks, job.next, bundle_, job.bundle_cost);
+    const std::size_t end = job.steps.empty() ? std::min(job.chunks.size(), job.next + bundle_)
+                                              : parallel::WorkSplitter::bundle_end(job.steps, job.chunks, job.next,
+                                                                                   bundle_, job.bundle_cost);
     Bundle bundle{ticket, job.next, end, MPI_REQUEST_NULL, take_buffer()};
     for (std::size_t i = job.next; i < end; ++i) {
       const parallel::ProfileChunk& c = job.chunks[i];
@@ -591,10 +591,11 @@ class MpiWorker {
           complete_sends();
           if (profiling()) {
             std::fprintf(stderr,
-                         "mpi-profile worker %d: computing %.4f s of %.4f s from first to last task, waiting for work %.4f s "
-                         "(%llu waits over 20 us), "
+                         "mpi-profile worker %d: computing %.4f s of %.4f s from first to last task, "
+                         "waiting for work %.4f s (%llu waits over 20 us), "
                          "%llu bundles, %llu chunks, cpu %.4f s (%.4f s from first to last task)\n",
-                         rank_, profile_.compute_seconds, profile_.last_task - profile_.first_task, profile_.idle_seconds,
+                         rank_, profile_.compute_seconds, profile_.last_task - profile_.first_task,
+                         profile_.idle_seconds,
                          static_cast<unsigned long long>(profile_.starved),
                          static_cast<unsigned long long>(profile_.bundles),
                          static_cast<unsigned long long>(profile_.chunks), process_cpu_seconds(),
