@@ -683,7 +683,8 @@ int main(int argc, char** argv) {
                        "(auvplan --formats, docs/exports.md)");
   plan_cmd->add_option("--max-waypoints", plan.max_waypoints, "Most waypoints per Slocum goto file")
       ->check(CLI::Range(1, 1000));
-  plan_cmd->add_option("--inject-fault", plan.exec.inject_fault, "Test only: throw:N | hang:N | exit:N in worker 1 after N tasks")
+  plan_cmd->add_option("--inject-fault", plan.exec.inject_fault, "Test only: throw:N | hang:N | exit:N | kill:N in worker 1 after N tasks; slow:MS: worker 1 "
+                       "sleeps MS ms before each bundle")
       ->group("");
 
   EvaluateCliOptions evaluate;

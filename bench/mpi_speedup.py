@@ -51,6 +51,9 @@ def parse_profile(text):
     for line in text.splitlines():
         m = re.search(r"mpi-profile master: search ([0-9.]+) s, waiting ([0-9.]+) s in (\d+) waits, (\d+) sleeps, "
                       r"(\d+) bundles, (\d+) tickets, cpu ([0-9.]+) s \(([0-9.]+) s in searches\)", line)
+        b = re.search(r"(\d+) backup bundles", line)
+        if b:
+            out["backups"] = int(b[1])
         if m:
             out.update(master_search=float(m[1]), master_wait=float(m[2]), master_waits=int(m[3]),
                        master_sleeps=int(m[4]), bundles=int(m[5]), master_cpu=float(m[8]))
@@ -120,7 +123,7 @@ def main():
             p = parse_profile(err)
             profiles.append(p)
             line += (f"  | master wait {p['master_wait']:.3f} s cpu {p['master_cpu']:.3f} s sleeps "
-                     f"{p['master_sleeps']} bundles {p['bundles']} | workers compute "
+                     f"{p['master_sleeps']} bundles {p['bundles']} backups {p.get('backups', 0)} | workers compute "
                      + " ".join(f"{c:.3f}" for c in p["worker_compute"]) + " idle "
                      + " ".join(f"{c:.3f}" for c in p["worker_idle"]) + " cpu "
                      + " ".join(f"{c:.3f}" for c in p["worker_cpu"]))

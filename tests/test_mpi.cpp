@@ -170,14 +170,41 @@ TEST_F(Mpi, CostBundlesGiveTheSerialWorkInFewerMessagesAndTheProfileAddsUp) {
                                      quote(AUVPLAN_CLI_PATH),
                                  args);
     expect_same_plan(serial, r);
-    const std::uint64_t sent = profile_sum(r.err, "mpi-profile master:", "bundles");
-    const std::uint64_t computed = profile_sum(r.err, "mpi-profile worker", "bundles");
+    const std::uint64_t sent = profile_sum(r.err, "mpi-profile master:", "bundles,");
+    const std::uint64_t backups = profile_sum(r.err, "mpi-profile master:", "backup");
+    const std::uint64_t computed = profile_sum(r.err, "mpi-profile worker", "bundles,");
     const auto edges = serial.at("stats").at("edges_evaluated").get<std::uint64_t>();
     EXPECT_GT(sent, 0u) << r.err;
-    EXPECT_EQ(sent, computed) << r.err;
+    EXPECT_EQ(sent + backups, computed) << r.err;
     EXPECT_LT(sent, edges) << r.err;
-    EXPECT_EQ(profile_sum(r.err, "mpi-profile worker", "chunks"), edges) << r.err;  // 20 profiles: one chunk per edge
+    // 20 profiles: one chunk per edge, and backups compute some twice.
+    EXPECT_GE(profile_sum(r.err, "mpi-profile worker", "chunks"), edges) << r.err;
+    if (backups == 0) {
+      EXPECT_EQ(profile_sum(r.err, "mpi-profile worker", "chunks"), edges) << r.err;
+    }
   }
+}
+
+// A worker slowed down (as by sharing its core: --inject-fault slow:MS makes
+// rank 1 sleep before each bundle) leaves the other idle while the master
+// waits for the node it settles; the idle one gets a backup copy of the
+// slow one's bundle, the first answer is taken and the other dropped. The
+// route and every counter stay the serial window's.
+TEST_F(Mpi, BackupBundlesForASlowWorkerGiveTheSerialWorkBitForBit) {
+  const nlohmann::json serial = serial_json({"--lookahead", "4", "--lookahead-mode", "window", "--refine", "off"});
+  const CliRun r = run_command("AUVPLAN_MPI_PROFILE=1 timeout 300 mpirun --oversubscribe --bind-to none -np 3 " +
+                                   quote(AUVPLAN_CLI_PATH),
+                               {"plan", mission, "--json", "--executor", "mpi", "--refine", "off", "--inject-fault",
+                                "slow:3"});
+  expect_same_plan(serial, r);
+  const std::uint64_t sent = profile_sum(r.err, "mpi-profile master:", "bundles,");
+  const std::uint64_t backups = profile_sum(r.err, "mpi-profile master:", "backup");
+  EXPECT_GT(backups, 0u) << r.err;
+  EXPECT_EQ(profile_sum(r.err, "mpi-profile master:", "answers"), backups) << r.err;  // every second answer dropped
+  EXPECT_EQ(sent + backups, profile_sum(r.err, "mpi-profile worker", "bundles,")) << r.err;
+  // With the refinement, whose batches are waited for whole, too.
+  const nlohmann::json refined = serial_json({"--lookahead", "4", "--lookahead-mode", "window"});
+  expect_same_plan(refined, mpirun(3, {"plan", mission, "--json", "--executor", "mpi", "--inject-fault", "slow:1"}));
 }
 
 // Regression: bundles and results above Open MPI's eager limit (4 KiB in

@@ -325,6 +325,10 @@ TEST(Executors, ThreadsRejectFaultsTheyCannotRecoverFrom) {
   config.kind = ExecutorKind::threads;
   config.fault = parse_fault_injection("hang:3");
   EXPECT_THROW((void)make_local_executor(planner.traverser(), config), InputError);
+  config.fault = parse_fault_injection("slow:3");  // MPI's worker rank 1 only
+  EXPECT_EQ(config.fault.kind, FaultInjection::Kind::slow);
+  EXPECT_EQ(config.fault.after_tasks, 3u);
+  EXPECT_THROW((void)make_local_executor(planner.traverser(), config), InputError);
 }
 
 TEST(DepartureSweep, ThreadsFindTheLeastTravelTimeAndMatchSerialPlans) {

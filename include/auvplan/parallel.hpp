@@ -55,9 +55,9 @@ struct IdlePolicy {
 /// Test-only fault injection for the failure tests: worker rank/thread 1 fails
 /// after it has done `after_tasks` tasks.
 struct FaultInjection {
-  enum class Kind { none, throw_error, hang, exit_process, kill_process };
+  enum class Kind { none, throw_error, hang, exit_process, kill_process, slow };
   Kind kind = Kind::none;
-  std::uint64_t after_tasks = 0;
+  std::uint64_t after_tasks = 0;  // slow: the milliseconds worker rank 1 sleeps before each bundle
 };
 
 struct ExecutorConfig {
@@ -114,6 +114,6 @@ class EdgeCostExecutor : public EdgeCostBatch {
 [[nodiscard]] ParallelLevel parse_parallel_level(const std::string& text);
 [[nodiscard]] LookaheadMode parse_lookahead_mode(const std::string& text);  // "batch" | "window"
 [[nodiscard]] IdlePolicy parse_idle_policy(const std::string& text);  // "busy" | "sleep:MS"
-[[nodiscard]] FaultInjection parse_fault_injection(const std::string& text);  // "throw:N" | "hang:N" | "exit:N"
+[[nodiscard]] FaultInjection parse_fault_injection(const std::string& text);  // "throw:N" | "hang:N" | "exit:N" | "kill:N" | "slow:MS"
 
 }  // namespace auvplan

@@ -131,7 +131,7 @@ std::unique_ptr<EdgeCostExecutor> make_local_executor(const EdgeTraverser& trave
         throw InputError("--workers " + std::to_string(config.workers) + ": must be 1..4096 for the threads executor");
       }
       if (config.fault.kind == FaultInjection::Kind::hang || config.fault.kind == FaultInjection::Kind::exit_process ||
-          config.fault.kind == FaultInjection::Kind::kill_process) {
+          config.fault.kind == FaultInjection::Kind::kill_process || config.fault.kind == FaultInjection::Kind::slow) {
         throw InputError("--inject-fault: only 'throw' applies to the threads executor");
       }
       return std::make_unique<parallel::ThreadExecutor>(traverser, config);
@@ -236,8 +236,10 @@ FaultInjection parse_fault_injection(const std::string& text) {
     fault.kind = FaultInjection::Kind::exit_process;
   } else if (kind == "kill") {
     fault.kind = FaultInjection::Kind::kill_process;
+  } else if (kind == "slow") {
+    fault.kind = FaultInjection::Kind::slow;
   } else {
-    throw InputError("--inject-fault '" + text + "': must be throw:N, hang:N, exit:N or kill:N");
+    throw InputError("--inject-fault '" + text + "': must be throw:N, hang:N, exit:N, kill:N or slow:MS");
   }
   if (colon == std::string::npos) throw InputError("--inject-fault '" + text + "': missing :N");
   const double n = number_after_colon("--inject-fault", text);

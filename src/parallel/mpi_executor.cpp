@@ -177,7 +177,10 @@ class MpiMaster final : public MpiExecutor {
     check_usable();
     if (done(ticket)) return;
     const double t0 = profiling() ? now_seconds() : 0.0;
-    while (!done(ticket)) take_result(true);
+    while (!done(ticket)) {
+      back_up(ticket);
+      take_result(true);
+    }
     if (profiling()) {
       profile_.wait_seconds += now_seconds() - t0;
       ++profile_.blocking_waits;
@@ -222,6 +225,7 @@ class MpiMaster final : public MpiExecutor {
     std::size_t done = 0;
     std::vector<int>& busy = sweep_busy_;
     busy.assign(static_cast<std::size_t>(ranks_), 0);
+    drain_backups();  // a departure's answers must not meet a bundle's
     std::vector<double> message{0.0, start ? 1.0 : 0.0, start ? start->x : 0.0, start ? start->y : 0.0};
     const auto hand_out = [&](int worker) {
       message[0] = departures[next];
@@ -250,15 +254,18 @@ class MpiMaster final : public MpiExecutor {
 
   void shutdown() override {
     if (stopped_) return;
+    if (!failed_) drain_backups();
     stopped_ = true;
     if (profiling()) {
       std::fprintf(stderr,
                    "mpi-profile master: search %.4f s, waiting %.4f s in %llu waits, %llu sleeps, %llu bundles, "
-                   "%llu tickets, cpu %.4f s (%.4f s in searches)\n",
+                   "%llu tickets, cpu %.4f s (%.4f s in searches), %llu backup bundles, %llu answers dropped\n",
                    profile_.search_seconds, profile_.wait_seconds,
                    static_cast<unsigned long long>(profile_.blocking_waits),
                    static_cast<unsigned long long>(profile_.sleeps), static_cast<unsigned long long>(profile_.bundles),
-                   static_cast<unsigned long long>(submitted_), process_cpu_seconds(), profile_.search_cpu);
+                   static_cast<unsigned long long>(submitted_), process_cpu_seconds(), profile_.search_cpu,
+                   static_cast<unsigned long long>(profile_.backups),
+                   static_cast<unsigned long long>(profile_.backups_dropped));
     }
     broadcast(tag_stop);
     for (int w = 1; w < ranks_; ++w) {
@@ -350,6 +357,7 @@ class MpiMaster final : public MpiExecutor {
     std::span<EdgeCost> costs;
     std::span<const int> steps;  // estimated steps per edge: bundles by cost (empty: bundle_ chunks each)
     double bundle_cost = 0.0;    // steps x profiles a bundle aims at
+    std::vector<char> answered;  // by a bundle's first chunk: its answer is in (jobs with steps)
     std::size_t next = 0;        // first chunk not dealt yet
     std::size_t remaining = 0;   // chunks not answered yet
   };
@@ -360,6 +368,7 @@ class MpiMaster final : public MpiExecutor {
     std::size_t end = 0;
     MPI_Request request = MPI_REQUEST_NULL;
     std::vector<double> message;
+    bool backed_up = false;  // a copy went to another worker (or this is the copy)
   };
 
   [[nodiscard]] bool done(Ticket ticket) const {
@@ -378,7 +387,8 @@ class MpiMaster final : public MpiExecutor {
       for (const parallel::ProfileChunk& c : chunks) total += parallel::WorkSplitter::chunk_cost(steps, c);
       bundle_cost = total / static_cast<double>(bundles_per_worker * config_.workers);
     }
-    jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, steps, bundle_cost, 0, chunks.size()});
+    jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, steps, bundle_cost,
+                        std::vector<char>(steps.empty() ? 0 : chunks.size(), 0), 0, chunks.size()});
     const Ticket ticket = first_ticket_ + jobs_.size() - 1;
     if (chunks.empty()) finish(jobs_.back());
     deal();
@@ -441,7 +451,17 @@ class MpiMaster final : public MpiExecutor {
     queue.pop_front();
     MPI_Wait(&answered.request, MPI_STATUS_IGNORE);  // the worker has it, so this returns at once
     spare_buffers_.push_back(std::move(answered.message));
+    // The second answer to a backed-up bundle: its job may be finished, its
+    // layout reused; the first answer's times and counters were taken.
+    if (answered.backed_up &&
+        (answered.ticket < first_ticket_ || jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)].remaining == 0 ||
+         jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)].answered[answered.first] != 0)) {
+      ++profile_.backups_dropped;
+      deal();
+      return true;
+    }
     Job& job = jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)];
+    if (!job.answered.empty()) job.answered[answered.first] = 1;
     std::size_t offset = 0;
     for (std::size_t i = answered.first; i < answered.end; ++i) {
       const parallel::ProfileChunk& c = job.chunks[i];
@@ -455,6 +475,49 @@ class MpiMaster final : public MpiExecutor {
     deal();
     retire_finished();
     return true;
+  }
+
+  // Backup tasks: when everything submitted is dealt and a worker has
+  // nothing left while the master waits for `ticket`, that worker gets a copy
+  // of the first unanswered bundle of the ticket that another worker holds
+  // (slowed by sharing its core, it would keep the idle one waiting).
+  // Whichever answer arrives first is taken, the other dropped; a bundle's
+  // times and counters are a pure function of its tasks, so results and
+  // counters do not depend on which. Expansion-level jobs only (with steps).
+  void back_up(Ticket ticket) {
+    if (undealt_ < jobs_.size() || ticket < first_ticket_) return;
+    const Job& job = jobs_[static_cast<std::size_t>(ticket - first_ticket_)];
+    if (job.answered.empty() || job.remaining == 0) return;
+    for (int idle = 1; idle < ranks_; ++idle) {
+      if (!pending_[static_cast<std::size_t>(idle)].empty()) continue;
+      Bundle* original = nullptr;
+      for (int w = 1; w < ranks_ && original == nullptr; ++w) {
+        for (Bundle& b : pending_[static_cast<std::size_t>(w)]) {
+          if (b.ticket == ticket && !b.backed_up && job.answered[b.first] == 0) {
+            original = &b;
+            break;
+          }
+        }
+      }
+      if (original == nullptr) return;
+      original->backed_up = true;
+      Bundle copy{ticket, original->first, original->end, MPI_REQUEST_NULL, take_buffer(), true};
+      copy.message.assign(original->message.begin(), original->message.end());
+      MPI_Isend(copy.message.data(), static_cast<int>(copy.message.size()), MPI_DOUBLE, idle, tag_task, MPI_COMM_WORLD,
+                &copy.request);
+      pending_[static_cast<std::size_t>(idle)].push_back(std::move(copy));
+      ++profile_.backups;
+    }
+  }
+
+  // Takes in the answers still due to backed-up bundles whose jobs are done.
+  void drain_backups() {
+    for (;;) {
+      bool due = false;
+      for (const auto& queue : pending_) due = due || !queue.empty();
+      if (!due) return;
+      take_result(true);
+    }
   }
 
   void finish(Job& job) {
@@ -537,6 +600,8 @@ class MpiMaster final : public MpiExecutor {
     std::uint64_t blocking_waits = 0;
     std::uint64_t sleeps = 0;
     std::uint64_t bundles = 0;
+    std::uint64_t backups = 0;
+    std::uint64_t backups_dropped = 0;
   } profile_;
 };
 
@@ -651,7 +716,8 @@ class MpiWorker {
 
   void count_task() {
     ++tasks_done_;
-    if (rank_ != 1 || config_.fault.kind == FaultInjection::Kind::none || tasks_done_ != config_.fault.after_tasks) {
+    if (rank_ != 1 || config_.fault.kind == FaultInjection::Kind::none || config_.fault.kind == FaultInjection::Kind::slow ||
+        tasks_done_ != config_.fault.after_tasks) {
       return;
     }
     switch (config_.fault.kind) {
@@ -665,11 +731,15 @@ class MpiWorker {
         std::raise(SIGKILL);  // as the kernel's OOM killer would
         break;
       case FaultInjection::Kind::none:
+      case FaultInjection::Kind::slow:
         break;
     }
   }
 
   void compute_tasks() {
+    if (rank_ == 1 && config_.fault.kind == FaultInjection::Kind::slow) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(config_.fault.after_tasks));  // a worker on a busy core
+    }
     const std::size_t chunks = buffer_.size() / doubles_per_chunk;
     offsets_.assign(chunks + 1, 0);
     for (std::size_t i = 0; i < chunks; ++i) {
