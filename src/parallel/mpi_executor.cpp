@@ -43,8 +43,9 @@ constexpr int doubles_per_chunk = 9;
 
 // Bundles per worker a window batch is dealt in (expansion level): one
 // message per chunk (an edge's profiles) cost the master more than the finer
-// balance gained, and the master's messages take CPU from the workers.
-constexpr int bundles_per_worker = 2;
+// balance gained, and the master's messages take CPU from the workers; 1
+// was a little faster than 2 on 2 cores (docs/parallel.md).
+constexpr int bundles_per_worker = 1;
 // Bundles in flight per worker when ranks outnumber cores: enough to cover
 // the master's sleep between probes, few enough that a worker slowed by
 // sharing its core does not sit on work the other could take (32 left one
@@ -56,11 +57,6 @@ constexpr int oversubscribed_in_flight = 4;
 // (docs/parallel.md): 10 us sleeps cost 25 % of the search in wake-ups;
 // 100 to 500 us with deep queues are alike and best.
 constexpr long oversubscribed_sleep_us = 200;
-
-// An oversubscribed worker without work (busy idle policy): probes this many
-// times (Open MPI yields the core inside each), then sleeps this long between probes.
-constexpr std::uint64_t oversubscribed_worker_spins = 16;
-constexpr long oversubscribed_worker_sleep_us = 50;
 
 double process_cpu_seconds() {
   rusage usage{};
@@ -611,12 +607,10 @@ class MpiWorker {
   // `planner`: the missions level's (null for <scenarios>); `traversers`:
   // one per scenario (the planner's alone otherwise).
   MpiWorker(const Planner* planner, std::vector<const EdgeTraverser*> traversers, const ExecutorConfig& config,
-            int rank, bool oversubscribed)
+            int rank)
       : planner_(planner), traversers_(std::move(traversers)), config_(config), rank_(rank),
-        oversubscribed_(oversubscribed), sleeping_(config.idle.kind == IdlePolicy::Kind::sleep),
-        arena_(std::max(1, config.threads_per_worker)) {
-    if (oversubscribed_) prctl(PR_SET_TIMERSLACK, 1000UL, 0UL, 0UL, 0UL);  // short sleeps stay short
-  }
+        sleeping_(config.idle.kind == IdlePolicy::Kind::sleep),
+        arena_(std::max(1, config.threads_per_worker)) {}
 
   void serve() {
     for (;;) {
@@ -679,22 +673,12 @@ class MpiWorker {
   // receive need not match the message again.
   MPI_Message wait_for_message(MPI_Status& status) {
     MPI_Message message = MPI_MESSAGE_NULL;
-    if (!sleeping_ && !oversubscribed_) {
+    if (!sleeping_) {
+      // Also when ranks outnumber cores: sleeping between probes there (16
+      // probes, then 50 us sleeps) helped under other processes' load but
+      // cost 3 % of the search with a core free (docs/parallel.md).
       MPI_Mprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &message, &status);
       return message;
-    }
-    if (!sleeping_) {
-      // Ranks outnumber cores: a spinning worker would take a core from the
-      // other worker and the master (whose next bundle it waits for), so it
-      // spins only briefly, then sleeps between probes (docs/parallel.md).
-      for (std::uint64_t polls = 0;; ++polls) {
-        int flag = 0;
-        MPI_Improbe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &message, &status);
-        if (flag) return message;
-        if (polls > oversubscribed_worker_spins) {
-          std::this_thread::sleep_for(std::chrono::microseconds(oversubscribed_worker_sleep_us));
-        }
-      }
     }
     for (;;) {
       int flag = 0;
@@ -831,7 +815,6 @@ class MpiWorker {
   std::vector<const EdgeTraverser*> traversers_;
   ExecutorConfig config_;
   int rank_;
-  bool oversubscribed_;
   bool sleeping_;
   tbb::task_arena arena_;
   std::uint64_t tasks_done_ = 0;
@@ -966,7 +949,7 @@ std::unique_ptr<MpiExecutor> make_mpi_executor(const MpiSession& session, const 
 }
 
 void serve_mpi_worker(const MpiSession& session, const Planner& planner, const ExecutorConfig& config) {
-  MpiWorker worker(&planner, {&planner.traverser()}, config, session.rank(), session.oversubscribed());
+  MpiWorker worker(&planner, {&planner.traverser()}, config, session.rank());
   worker.serve();
 }
 
@@ -985,7 +968,7 @@ std::unique_ptr<MpiScenarioExecutor> make_mpi_scenario_executor(const MpiSession
 
 void serve_mpi_scenario_worker(const MpiSession& session, std::vector<const EdgeTraverser*> traversers,
                                const ExecutorConfig& config) {
-  MpiWorker worker(nullptr, std::move(traversers), config, session.rank(), session.oversubscribed());
+  MpiWorker worker(nullptr, std::move(traversers), config, session.rank());
   worker.serve();
 }
 
