@@ -449,14 +449,14 @@ class MpiMaster final : public MpiExecutor {
     spare_buffers_.push_back(std::move(answered.message));
     // The second answer to a backed-up bundle: its job may be finished, its
     // layout reused; the first answer's times and counters were taken.
-    if (answered.backed_up &&
-        (answered.ticket < first_ticket_ || jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)].remaining == 0 ||
-         jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)].answered[answered.first] != 0)) {
+    const auto index = static_cast<std::size_t>(answered.ticket - first_ticket_);
+    if (answered.backed_up && (answered.ticket < first_ticket_ || jobs_[index].remaining == 0 ||
+                               jobs_[index].answered[answered.first] != 0)) {
       ++profile_.backups_dropped;
       deal();
       return true;
     }
-    Job& job = jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)];
+    Job& job = jobs_[index];
     if (!job.answered.empty()) job.answered[answered.first] = 1;
     std::size_t offset = 0;
     for (std::size_t i = answered.first; i < answered.end; ++i) {
@@ -700,8 +700,8 @@ class MpiWorker {
 
   void count_task() {
     ++tasks_done_;
-    if (rank_ != 1 || config_.fault.kind == FaultInjection::Kind::none || config_.fault.kind == FaultInjection::Kind::slow ||
-        tasks_done_ != config_.fault.after_tasks) {
+    if (rank_ != 1 || config_.fault.kind == FaultInjection::Kind::none ||
+        config_.fault.kind == FaultInjection::Kind::slow || tasks_done_ != config_.fault.after_tasks) {
       return;
     }
     switch (config_.fault.kind) {
