@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <sstream>
@@ -40,6 +41,17 @@ enum Tag : int {
 
 constexpr int doubles_per_chunk = 9;
 
+// Bundles per worker a window batch is dealt in (expansion level): one
+// message per chunk (an edge's profiles) cost the master more than the finer
+// balance gained, and the master's messages take CPU from the workers; 1
+// was a little faster than 2 on 2 cores (docs/parallel.md).
+constexpr int bundles_per_worker = 1;
+// Bundles in flight per worker when ranks outnumber cores: enough to cover
+// the master's sleep between probes, few enough that a worker slowed by
+// sharing its core does not sit on work the other could take (32 left one
+// worker idle for a third of the search; docs/parallel.md).
+constexpr int oversubscribed_in_flight = 4;
+
 // The oversubscribed master's sleep between probes (us), after a short spin.
 // Measured on the paper's mission at spacing 0.1 with 2 workers on 2 cores
 // (docs/parallel.md): 10 us sleeps cost 25 % of the search in wake-ups;
@@ -51,6 +63,19 @@ double process_cpu_seconds() {
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// AUVPLAN_MPI_PROFILE=1: every rank prints where its time went to stderr
+// when it stops (docs/parallel.md, "Where the time goes").
+bool profiling() {
+  static const bool on = [] {
+    const char* v = std::getenv("AUVPLAN_MPI_PROFILE");
+    return v != nullptr && *v != '\0' && *v != '0';
+  }();
+  return on;
+}
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void send_doubles(const std::vector<double>& data, int destination, int tag) {
@@ -70,12 +95,11 @@ class MpiMaster final : public MpiExecutor {
     // The profiles level deals one bundle per worker per round. Otherwise two
     // bundles in flight hide the master's reply. A master that shares cores
     // with its workers answers late (it sleeps between probes, and it must
-    // wait for a core), so it deals up to 32 bundles per worker: more than a
-    // window of 4 nodes holds (docs/parallel.md).
+    // wait for a core), so it deals a few more (oversubscribed_in_flight).
     if (config_.level == ParallelLevel::profiles) {
       in_flight_limit_ = 1;
     } else {
-      in_flight_limit_ = oversubscribed_ ? 32 : 2;
+      in_flight_limit_ = oversubscribed_ ? oversubscribed_in_flight : 2;
     }
     // Short sleeps must be short: the default 50 us timer slack would add that
     // much latency to every wait (Linux; harmless elsewhere).
@@ -93,9 +117,18 @@ class MpiMaster final : public MpiExecutor {
 
   void begin_search(const NodePositions& nodes) override {
     grid_ = &nodes;
+    if (profiling()) {
+      profile_.search_begin = now_seconds();
+      profile_.cpu_begin = process_cpu_seconds();
+    }
     if (config_.idle.kind == IdlePolicy::Kind::sleep) broadcast(tag_wake);
   }
   void end_search() override {
+    if (profiling() && profile_.search_begin > 0.0) {
+      profile_.search_seconds += now_seconds() - profile_.search_begin;
+      profile_.search_cpu += process_cpu_seconds() - profile_.cpu_begin;
+      profile_.search_begin = 0.0;
+    }
     if (config_.idle.kind == IdlePolicy::Kind::sleep) broadcast(tag_sleep);
   }
 
@@ -106,7 +139,16 @@ class MpiMaster final : public MpiExecutor {
     const auto threads = static_cast<std::uint32_t>(config_.workers) * static_cast<std::uint32_t>(bundle_);
     splitter_.evaluate(*grid_, traverser_, config_.level, threads, threads, tasks, costs,
                        [this](std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
-                              std::span<double> times) { wait(enqueue(edges, chunks, times, {}, nullptr)); });
+                              std::span<double> times) {
+                         // The expansion level's batches go out in bundles by cost, as submitted ones.
+                         round_steps_.clear();
+                         if (config_.level == ParallelLevel::expansion) {
+                           for (const parallel::EdgeJob& e : edges) {
+                             round_steps_.push_back(traverser_.steps_for_length(norm(e.to - e.from)));
+                           }
+                         }
+                         wait(enqueue(edges, chunks, times, {}, nullptr, round_steps_));
+                       });
   }
 
   // The window lookahead's batches: queued and dealt as workers have room;
@@ -124,11 +166,21 @@ class MpiMaster final : public MpiExecutor {
     const auto edges = std::span<const parallel::EdgeJob>(batch->edges);
     const auto chunks = std::span<const parallel::ProfileChunk>(batch->chunks);
     const auto times = std::span<double>(batch->times);
-    return enqueue(edges, chunks, times, costs, std::move(batch));
+    const auto steps = std::span<const int>(batch->steps);
+    return enqueue(edges, chunks, times, costs, std::move(batch), steps);
   }
   void wait(Ticket ticket) override {
     check_usable();
-    while (!done(ticket)) take_result(true);
+    if (done(ticket)) return;
+    const double t0 = profiling() ? now_seconds() : 0.0;
+    while (!done(ticket)) {
+      back_up(ticket);
+      take_result(true);
+    }
+    if (profiling()) {
+      profile_.wait_seconds += now_seconds() - t0;
+      ++profile_.blocking_waits;
+    }
   }
   bool ready(Ticket ticket) override {
     check_usable();
@@ -169,6 +221,7 @@ class MpiMaster final : public MpiExecutor {
     std::size_t done = 0;
     std::vector<int>& busy = sweep_busy_;
     busy.assign(static_cast<std::size_t>(ranks_), 0);
+    drain_backups();  // a departure's answers must not meet a bundle's
     std::vector<double> message{0.0, start ? 1.0 : 0.0, start ? start->x : 0.0, start ? start->y : 0.0};
     const auto hand_out = [&](int worker) {
       message[0] = departures[next];
@@ -197,7 +250,19 @@ class MpiMaster final : public MpiExecutor {
 
   void shutdown() override {
     if (stopped_) return;
+    if (!failed_) drain_backups();
     stopped_ = true;
+    if (profiling()) {
+      std::fprintf(stderr,
+                   "mpi-profile master: search %.4f s, waiting %.4f s in %llu waits, %llu sleeps, %llu bundles, "
+                   "%llu tickets, cpu %.4f s (%.4f s in searches), %llu backup bundles, %llu answers dropped\n",
+                   profile_.search_seconds, profile_.wait_seconds,
+                   static_cast<unsigned long long>(profile_.blocking_waits),
+                   static_cast<unsigned long long>(profile_.sleeps), static_cast<unsigned long long>(profile_.bundles),
+                   static_cast<unsigned long long>(submitted_), process_cpu_seconds(), profile_.search_cpu,
+                   static_cast<unsigned long long>(profile_.backups),
+                   static_cast<unsigned long long>(profile_.backups_dropped));
+    }
     broadcast(tag_stop);
     for (int w = 1; w < ranks_; ++w) {
       // Results of an aborted round may still be queued ahead of the answer.
@@ -262,6 +327,7 @@ class MpiMaster final : public MpiExecutor {
       if (!block) return -1;
       ++idle_polls;
       if (oversubscribed_ ? idle_polls > 64 : idle_polls > 20000000) {
+        ++profile_.sleeps;
         std::this_thread::sleep_for(std::chrono::microseconds(idle_polls < 200000 ? oversubscribed_sleep_us : 1000));
       }
       if ((idle_polls & 255u) == 0 && std::chrono::steady_clock::now() > deadline) {
@@ -285,8 +351,11 @@ class MpiMaster final : public MpiExecutor {
     std::span<const parallel::ProfileChunk> chunks;
     std::span<double> times;
     std::span<EdgeCost> costs;
-    std::size_t next = 0;       // first chunk not dealt yet
-    std::size_t remaining = 0;  // chunks not answered yet
+    std::span<const int> steps;  // estimated steps per edge: bundles by cost (empty: bundle_ chunks each)
+    double bundle_cost = 0.0;    // steps x profiles a bundle aims at
+    std::vector<char> answered;  // by a bundle's first chunk: its answer is in (jobs with steps)
+    std::size_t next = 0;        // first chunk not dealt yet
+    std::size_t remaining = 0;   // chunks not answered yet
   };
   // A bundle of chunks [first, end) of one job, in flight to a worker.
   struct Bundle {
@@ -295,6 +364,7 @@ class MpiMaster final : public MpiExecutor {
     std::size_t end = 0;
     MPI_Request request = MPI_REQUEST_NULL;
     std::vector<double> message;
+    bool backed_up = false;  // a copy went to another worker (or this is the copy)
   };
 
   [[nodiscard]] bool done(Ticket ticket) const {
@@ -302,8 +372,19 @@ class MpiMaster final : public MpiExecutor {
   }
 
   Ticket enqueue(std::span<const parallel::EdgeJob> edges, std::span<const parallel::ProfileChunk> chunks,
-                 std::span<double> times, std::span<EdgeCost> costs, std::unique_ptr<parallel::SplitBatch> own) {
-    jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, 0, chunks.size()});
+                 std::span<double> times, std::span<EdgeCost> costs, std::unique_ptr<parallel::SplitBatch> own,
+                 std::span<const int> steps = {}) {
+    double bundle_cost = 0.0;
+    if (!steps.empty()) {
+      // A batch goes out in about bundles_per_worker bundles per worker: one
+      // message per chunk (an edge) cost the master more than the workers'
+      // gain from the finer balance (docs/parallel.md, "Where the time goes").
+      double total = 0.0;
+      for (const parallel::ProfileChunk& c : chunks) total += parallel::WorkSplitter::chunk_cost(steps, c);
+      bundle_cost = total / static_cast<double>(bundles_per_worker * config_.workers);
+    }
+    jobs_.push_back(Job{std::move(own), edges, chunks, times, costs, steps, bundle_cost,
+                        std::vector<char>(steps.empty() ? 0 : chunks.size(), 0), 0, chunks.size()});
     const Ticket ticket = first_ticket_ + jobs_.size() - 1;
     if (chunks.empty()) finish(jobs_.back());
     deal();
@@ -334,7 +415,11 @@ class MpiMaster final : public MpiExecutor {
   }
 
   void hand_out(int worker, Job& job, Ticket ticket) {
-    const std::size_t end = std::min(job.chunks.size(), job.next + bundle_);
+    // At least bundle_ chunks (a hybrid rank's threads); by cost when the
+    // job has estimates (chunks are sorted largest first, so later bundles hold more of them).
+    const std::size_t end = job.steps.empty() ? std::min(job.chunks.size(), job.next + bundle_)
+                                              : parallel::WorkSplitter::bundle_end(job.steps, job.chunks, job.next,
+                                                                                   bundle_, job.bundle_cost);
     Bundle bundle{ticket, job.next, end, MPI_REQUEST_NULL, take_buffer()};
     for (std::size_t i = job.next; i < end; ++i) {
       const parallel::ProfileChunk& c = job.chunks[i];
@@ -349,6 +434,7 @@ class MpiMaster final : public MpiExecutor {
               MPI_COMM_WORLD, &bundle.request);
     pending_[static_cast<std::size_t>(worker)].push_back(std::move(bundle));
     job.next = end;
+    ++profile_.bundles;
   }
 
   // Takes in one worker's answer (waiting for it if `block`); false if none
@@ -361,7 +447,17 @@ class MpiMaster final : public MpiExecutor {
     queue.pop_front();
     MPI_Wait(&answered.request, MPI_STATUS_IGNORE);  // the worker has it, so this returns at once
     spare_buffers_.push_back(std::move(answered.message));
-    Job& job = jobs_[static_cast<std::size_t>(answered.ticket - first_ticket_)];
+    // The second answer to a backed-up bundle: its job may be finished, its
+    // layout reused; the first answer's times and counters were taken.
+    const auto index = static_cast<std::size_t>(answered.ticket - first_ticket_);
+    if (answered.backed_up && (answered.ticket < first_ticket_ || jobs_[index].remaining == 0 ||
+                               jobs_[index].answered[answered.first] != 0)) {
+      ++profile_.backups_dropped;
+      deal();
+      return true;
+    }
+    Job& job = jobs_[index];
+    if (!job.answered.empty()) job.answered[answered.first] = 1;
     std::size_t offset = 0;
     for (std::size_t i = answered.first; i < answered.end; ++i) {
       const parallel::ProfileChunk& c = job.chunks[i];
@@ -375,6 +471,49 @@ class MpiMaster final : public MpiExecutor {
     deal();
     retire_finished();
     return true;
+  }
+
+  // Backup tasks: when everything submitted is dealt and a worker has
+  // nothing left while the master waits for `ticket`, that worker gets a copy
+  // of the first unanswered bundle of the ticket that another worker holds
+  // (slowed by sharing its core, it would keep the idle one waiting).
+  // Whichever answer arrives first is taken, the other dropped; a bundle's
+  // times and counters are a pure function of its tasks, so results and
+  // counters do not depend on which. Expansion-level jobs only (with steps).
+  void back_up(Ticket ticket) {
+    if (undealt_ < jobs_.size() || ticket < first_ticket_) return;
+    const Job& job = jobs_[static_cast<std::size_t>(ticket - first_ticket_)];
+    if (job.answered.empty() || job.remaining == 0) return;
+    for (int idle = 1; idle < ranks_; ++idle) {
+      if (!pending_[static_cast<std::size_t>(idle)].empty()) continue;
+      Bundle* original = nullptr;
+      for (int w = 1; w < ranks_ && original == nullptr; ++w) {
+        for (Bundle& b : pending_[static_cast<std::size_t>(w)]) {
+          if (b.ticket == ticket && !b.backed_up && job.answered[b.first] == 0) {
+            original = &b;
+            break;
+          }
+        }
+      }
+      if (original == nullptr) return;
+      original->backed_up = true;
+      Bundle copy{ticket, original->first, original->end, MPI_REQUEST_NULL, take_buffer(), true};
+      copy.message.assign(original->message.begin(), original->message.end());
+      MPI_Isend(copy.message.data(), static_cast<int>(copy.message.size()), MPI_DOUBLE, idle, tag_task, MPI_COMM_WORLD,
+                &copy.request);
+      pending_[static_cast<std::size_t>(idle)].push_back(std::move(copy));
+      ++profile_.backups;
+    }
+  }
+
+  // Takes in the answers still due to backed-up bundles whose jobs are done.
+  void drain_backups() {
+    for (;;) {
+      bool due = false;
+      for (const auto& queue : pending_) due = due || !queue.empty();
+      if (!due) return;
+      take_result(true);
+    }
   }
 
   void finish(Job& job) {
@@ -443,10 +582,23 @@ class MpiMaster final : public MpiExecutor {
   Ticket first_ticket_ = 1;  // ticket of jobs_.front(); 0 is always done
   std::size_t undealt_ = 0;  // jobs_[undealt_] is the first with chunks not dealt yet
   std::vector<double> buffer_;
+  std::vector<int> round_steps_;  // a synchronous round's estimated steps per edge
   std::vector<std::deque<Bundle>> pending_;
   std::vector<int> sweep_busy_;  // per rank: 1 + the departure it plans, 0 when idle
   std::vector<std::vector<double>> spare_buffers_;
   std::vector<std::unique_ptr<parallel::SplitBatch>> spare_batches_;
+  struct Profile {
+    double search_begin = 0.0;
+    double cpu_begin = 0.0;
+    double search_cpu = 0.0;
+    double search_seconds = 0.0;
+    double wait_seconds = 0.0;
+    std::uint64_t blocking_waits = 0;
+    std::uint64_t sleeps = 0;
+    std::uint64_t bundles = 0;
+    std::uint64_t backups = 0;
+    std::uint64_t backups_dropped = 0;
+  } profile_;
 };
 
 // One worker rank.
@@ -463,7 +615,13 @@ class MpiWorker {
   void serve() {
     for (;;) {
       MPI_Status status;
+      const double t0 = profiling() ? now_seconds() : 0.0;
       MPI_Message message = wait_for_message(status);
+      if (profiling()) {
+        const double idle = now_seconds() - t0;
+        profile_.idle_seconds += idle;
+        if (idle > 20e-6) ++profile_.starved;
+      }
       int count = 0;
       MPI_Get_count(&status, MPI_DOUBLE, &count);
       buffer_.resize(static_cast<std::size_t>(count));
@@ -471,10 +629,37 @@ class MpiWorker {
       switch (status.MPI_TAG) {
         case tag_wake: sleeping_ = false; break;
         case tag_sleep: sleeping_ = config_.idle.kind == IdlePolicy::Kind::sleep; break;
-        case tag_task: guarded([&] { compute_tasks(); }); break;
+        case tag_task: {
+          const double t1 = profiling() ? now_seconds() : 0.0;
+          guarded([&] { compute_tasks(); });
+          if (profiling()) {
+            if (profile_.first_task == 0.0) {
+              profile_.first_task = t1;
+              profile_.cpu_first_task = process_cpu_seconds();
+            }
+            profile_.last_task = now_seconds();
+            profile_.cpu_last_task = process_cpu_seconds();
+            profile_.compute_seconds += profile_.last_task - t1;
+            ++profile_.bundles;
+            profile_.chunks += buffer_.size() / doubles_per_chunk;
+          }
+          break;
+        }
         case tag_mission: guarded([&] { plan_mission(); }); break;
         case tag_stop:
           complete_sends();
+          if (profiling()) {
+            std::fprintf(stderr,
+                         "mpi-profile worker %d: computing %.4f s of %.4f s from first to last task, "
+                         "waiting for work %.4f s (%llu waits over 20 us), "
+                         "%llu bundles, %llu chunks, cpu %.4f s (%.4f s from first to last task)\n",
+                         rank_, profile_.compute_seconds, profile_.last_task - profile_.first_task,
+                         profile_.idle_seconds,
+                         static_cast<unsigned long long>(profile_.starved),
+                         static_cast<unsigned long long>(profile_.bundles),
+                         static_cast<unsigned long long>(profile_.chunks), process_cpu_seconds(),
+                         profile_.cpu_last_task - profile_.cpu_first_task);
+          }
           send_doubles({process_cpu_seconds()}, 0, tag_stopped);
           return;
         default: break;
@@ -489,6 +674,9 @@ class MpiWorker {
   MPI_Message wait_for_message(MPI_Status& status) {
     MPI_Message message = MPI_MESSAGE_NULL;
     if (!sleeping_) {
+      // Also when ranks outnumber cores: sleeping between probes there (16
+      // probes, then 50 us sleeps) helped under other processes' load but
+      // cost 3 % of the search with a core free (docs/parallel.md).
       MPI_Mprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &message, &status);
       return message;
     }
@@ -512,7 +700,8 @@ class MpiWorker {
 
   void count_task() {
     ++tasks_done_;
-    if (rank_ != 1 || config_.fault.kind == FaultInjection::Kind::none || tasks_done_ != config_.fault.after_tasks) {
+    if (rank_ != 1 || config_.fault.kind == FaultInjection::Kind::none ||
+        config_.fault.kind == FaultInjection::Kind::slow || tasks_done_ != config_.fault.after_tasks) {
       return;
     }
     switch (config_.fault.kind) {
@@ -526,11 +715,15 @@ class MpiWorker {
         std::raise(SIGKILL);  // as the kernel's OOM killer would
         break;
       case FaultInjection::Kind::none:
+      case FaultInjection::Kind::slow:
         break;
     }
   }
 
   void compute_tasks() {
+    if (rank_ == 1 && config_.fault.kind == FaultInjection::Kind::slow) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(config_.fault.after_tasks));  // a worker on a busy core
+    }
     const std::size_t chunks = buffer_.size() / doubles_per_chunk;
     offsets_.assign(chunks + 1, 0);
     for (std::size_t i = 0; i < chunks; ++i) {
@@ -634,6 +827,17 @@ class MpiWorker {
   };
   std::deque<Outgoing> outgoing_;
   std::vector<std::vector<double>> spare_results_;
+  struct Profile {
+    double compute_seconds = 0.0;
+    double idle_seconds = 0.0;
+    double first_task = 0.0;
+    double last_task = 0.0;
+    double cpu_first_task = 0.0;
+    double cpu_last_task = 0.0;
+    std::uint64_t starved = 0;
+    std::uint64_t bundles = 0;
+    std::uint64_t chunks = 0;
+  } profile_;
 };
 
 // The scenario executor over MPI (missions with <scenarios>): the robust
