@@ -39,6 +39,11 @@ class SpeedTiles {
   [[nodiscard]] double along_bound(double x_min, double x_max, double y_min, double y_max, Vec2 e) const noexcept;
 
  private:
+  // Calls visit(tile index) for the tiles a box meets, one more on each side
+  // (rounding in the index); false, visiting none, for a box not inside the region.
+  template <class Visit>
+  bool for_tiles(double x_min, double x_max, double y_min, double y_max, Visit&& visit) const noexcept;
+
   Region region_;
   double tile_x_ = 1.0;
   double tile_y_ = 1.0;

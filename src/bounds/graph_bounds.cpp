@@ -82,45 +82,35 @@ SpeedTiles::SpeedTiles(const CurrentField& field, const Region& region, double m
   }
 }
 
-double SpeedTiles::bound(double x_min, double x_max, double y_min, double y_max) const noexcept {
-  // Outside the region (points on its border after rounding): the region's bound.
+template <class Visit>
+bool SpeedTiles::for_tiles(double x_min, double x_max, double y_min, double y_max, Visit&& visit) const noexcept {
   if (!(x_min >= region_.x_min && x_max <= region_.x_max && y_min >= region_.y_min && y_max <= region_.y_max)) {
-    return global_;
+    return false;
   }
   const auto index = [](double v, double lo, double tile, int n) {
     return std::clamp(static_cast<int>(std::floor((v - lo) / tile)), 0, n - 1);
   };
-  // One tile more on each side guards against rounding in the index.
   const int i0 = std::max(index(x_min, region_.x_min, tile_x_, nx_) - 1, 0);
   const int i1 = std::min(index(x_max, region_.x_min, tile_x_, nx_) + 1, nx_ - 1);
   const int j0 = std::max(index(y_min, region_.y_min, tile_y_, ny_) - 1, 0);
   const int j1 = std::min(index(y_max, region_.y_min, tile_y_, ny_) + 1, ny_ - 1);
-  double m = 0.0;
   for (int j = j0; j <= j1; ++j) {
-    for (int i = i0; i <= i1; ++i) m = std::max(m, max_[static_cast<std::size_t>(j) * nx_ + i]);
+    for (int i = i0; i <= i1; ++i) visit(static_cast<std::size_t>(j) * nx_ + i);
   }
+  return true;
+}
+
+double SpeedTiles::bound(double x_min, double x_max, double y_min, double y_max) const noexcept {
+  double m = 0.0;
+  // Outside the region (points on its border after rounding): the region's bound.
+  if (!for_tiles(x_min, x_max, y_min, y_max, [&](std::size_t t) { m = std::max(m, max_[t]); })) return global_;
   return m;
 }
 
 double SpeedTiles::along_bound(double x_min, double x_max, double y_min, double y_max, Vec2 e) const noexcept {
-  if (!(x_min >= region_.x_min && x_max <= region_.x_max && y_min >= region_.y_min && y_max <= region_.y_max)) {
-    return along(global_ranges_, global_, e);
-  }
-  const auto index = [](double v, double lo, double tile, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - lo) / tile)), 0, n - 1);
-  };
-  // The same tiles as bound(), one more on each side.
-  const int i0 = std::max(index(x_min, region_.x_min, tile_x_, nx_) - 1, 0);
-  const int i1 = std::min(index(x_max, region_.x_min, tile_x_, nx_) + 1, nx_ - 1);
-  const int j0 = std::max(index(y_min, region_.y_min, tile_y_, ny_) - 1, 0);
-  const int j1 = std::min(index(y_max, region_.y_min, tile_y_, ny_) + 1, ny_ - 1);
   double m = -std::numeric_limits<double>::infinity();
-  for (int j = j0; j <= j1; ++j) {
-    for (int i = i0; i <= i1; ++i) {
-      const std::size_t t = static_cast<std::size_t>(j) * nx_ + i;
-      m = std::max(m, along(ranges_[t], max_[t], e));
-    }
-  }
+  const auto visit = [&](std::size_t t) { m = std::max(m, along(ranges_[t], max_[t], e)); };
+  if (!for_tiles(x_min, x_max, y_min, y_max, visit)) return along(global_ranges_, global_, e);
   return m;
 }
 
