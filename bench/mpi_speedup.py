@@ -17,9 +17,11 @@ Usage: bench/mpi_speedup.py [--repeats 5] [--ranks 3] [--spacing 0.1] [--profile
        [-- EXTRA...]
 """
 import argparse
+import atexit
 import json
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -84,6 +86,7 @@ def main():
     args = ap.parse_args(argv)
 
     tmp = Path(tempfile.mkdtemp(prefix="auvplan-mpi-speedup-"))
+    atexit.register(shutil.rmtree, tmp, True)
     mission = tmp / "paper.xml"
     paper = (ROOT / "examples/paper-meandering-jet.xml").read_text()
     mission.write_text(re.sub(r'spacing="[^"]*"', f'spacing="{args.spacing}"', paper))

@@ -564,6 +564,44 @@ TEST(SearchDeferral, ADeferredEdgeThatLaterMattersIsCostedAgainAndKeepsThePlainS
   }
 }
 
+// Regression: a head with an infinite bound (a dead end that cannot reach the
+// goal) got a provisional cut-off of -inf and was deferred with key -inf + inf
+// = NaN, which breaks the queue's order. It now gets its true cut-off only.
+TEST(SearchDeferral, AHeadWithAnInfiniteBoundIsNeverDeferred) {
+  TestGraph g(6);
+  TestCosts c;
+  c.honour_cutoff = true;
+  const auto constant = [](double a, int profile) {
+    EdgeFunction f;
+    f.a = a;
+    f.profile = profile;
+    return f;
+  };
+  g.add_edge(0, 1);
+  c.set(0, 1, constant(1.0, 1));
+  g.add_edge(1, 4);
+  c.set(1, 4, constant(5.0, 2));
+  g.add_edge(1, 3);
+  c.set(1, 3, constant(1.0, 3));
+  g.add_edge(3, 4);
+  c.set(3, 4, constant(4.0, 4));
+  g.add_edge(4, 2);
+  c.set(4, 2, constant(1.0, 5));
+  g.add_edge(1, 5);
+  c.set(1, 5, constant(10.0, 6));  // 5 has no way on
+  const double no_bound = std::numeric_limits<double>::infinity();
+  const std::vector<double> bounds{4.0, 3.2, 0.0, 4.0, 1.0, no_bound};
+  const SearchOutcome plain = auvplan::time_dependent_search(g, 0, 2, 0.0, c, bounds);
+  const SearchOutcome out =
+      auvplan::time_dependent_search(g, 0, 2, 0.0, c, bounds, nullptr, 1, auvplan::LookaheadMode::batch, 0.25);
+  check_outcome(g, c, out, 0, 2, 0.0);
+  EXPECT_EQ(out.nodes, plain.nodes);
+  EXPECT_EQ(out.times, plain.times);
+  EXPECT_EQ(out.profiles, plain.profiles);
+  EXPECT_EQ(out.stats.nodes_expanded, plain.stats.nodes_expanded);
+  EXPECT_EQ(out.stats.deferred_edges, 1u);  // 1 -> 4 only, as in the test above
+}
+
 TEST(SearchBruteForce, HandPickedTimeDependenceMakesTheLongerPathFaster) {
   // 0 -> 1 -> 2 is quick but 1 -> 2 is a ferry that just left; 0 -> 3 -> 2 is
   // slower per edge but catches the next one. A static search would get it wrong.

@@ -52,7 +52,10 @@ class CurrentField {
   /// True signed bounds on the components of band_mean over `region`, at any
   /// time, for every band in `bands` (depth ranges, m; empty: any band). The
   /// graph bound (bounds.hpp) takes the current along an edge from them, so
-  /// like speed_bound they must never be exceeded. Default: +-speed_bound.
+  /// like speed_bound they must never be exceeded. A field with a bottom must
+  /// also bound the bands its bottom clips (a band [top, x] with x above the
+  /// band's bottom, as the traverser flies it); the analytic fields have none.
+  /// Default: +-speed_bound.
   [[nodiscard]] virtual ComponentRanges component_ranges(const Region& region,
                                                          std::span<const DepthRange> bands) const {
     (void)bands;

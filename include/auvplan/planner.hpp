@@ -140,10 +140,10 @@ struct EvaluateOptions {
   std::vector<std::size_t> source_lines;     // line of each waypoint in it (1-based), when known
 };
 
-/// Optional knobs of one planning call.
 /// What plan() uses unless told otherwise (see PlanRequest).
 inline constexpr double default_provisional_margin = 0.05;
 
+/// Optional knobs of one planning call.
 struct PlanRequest {
   std::optional<double> depart_time;  // overrides the mission's start time (time units)
   std::optional<Vec2> start;          // overrides the mission's start position (length units)

@@ -241,11 +241,12 @@ FaultInjection parse_fault_injection(const std::string& text) {
   } else {
     throw InputError("--inject-fault '" + text + "': must be throw:N, hang:N, exit:N, kill:N or slow:MS");
   }
-  if (colon == std::string::npos) throw InputError("--inject-fault '" + text + "': missing :N");
+  const char* number = fault.kind == FaultInjection::Kind::slow ? "MS (milliseconds)" : "N";
+  if (colon == std::string::npos) throw InputError("--inject-fault '" + text + "': missing :" + number);
   const double n = number_after_colon("--inject-fault", text);
   // Range first: casting a double beyond uint64 is undefined (found by fuzz_options).
   if (!(n >= 1 && n <= 1e15) || n != std::floor(n)) {
-    throw InputError("--inject-fault '" + text + "': N must be a whole number >= 1");
+    throw InputError("--inject-fault '" + text + "': " + number + " must be a whole number >= 1");
   }
   fault.after_tasks = static_cast<std::uint64_t>(n);
   return fault;

@@ -163,13 +163,18 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     // on its own, so spread over the workers).
     options.lower_bounds.resize(grid.node_count() * K);
     const std::size_t slots = grid.node_count() * grid.max_out_degree();
-    options.edge_lower_bounds.resize(slots * K);
+    // Each edge's own bound only skips flights, so a grid too large for the
+    // table (over 256 MiB: e.g. a million nodes, 3 sectors, K = 10) goes without.
+    constexpr std::size_t edge_bound_budget = std::size_t{256} << 20;  // bytes
+    const bool edge_bounds = slots * K <= edge_bound_budget / sizeof(double);
+    if (edge_bounds) options.edge_lower_bounds.resize(slots * K);
     const double reach = grid.config().spacing * grid.config().sectors;
     const std::vector<DepthRange> bands = profile_bands(profiles());
     executor->for_each(K, [&](std::size_t k) {
       const SpeedTiles tiles(planners_[k]->field(), mission_.region, reach, 96, bands);
       const std::vector<double> bound = graph_lower_bounds(grid, tiles, fastest_speed(mission_.vehicle));
       for (NodeId v = 0; v < grid.node_count(); ++v) options.lower_bounds[static_cast<std::size_t>(v) * K + k] = bound[v];
+      if (!edge_bounds) return;
       const std::vector<double> edge = edge_lower_bounds(grid, tiles, fastest_speed(mission_.vehicle));
       for (std::size_t i = 0; i < slots; ++i) options.edge_lower_bounds[i * K + k] = edge[i];
     });

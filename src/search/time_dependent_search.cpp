@@ -107,7 +107,8 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
   double level = infeasible_time;
   const auto task_cutoff = [&](NodeId v) {
     const double c = cutoff_for(v);
-    return defer ? std::min(c, level - bound(v)) : c;
+    // A head with no finite bound gets no provisional cut-off (its key would be NaN).
+    return defer && std::isfinite(bound(v)) ? std::min(c, level - bound(v)) : c;
   };
   // Relaxations are ranked by (settlement of the tail, index of the edge in
   // its expansion): a deferred edge relaxes late, and on an exact tie of
@@ -160,6 +161,9 @@ SearchOutcome time_dependent_search(const SearchGraph& graph, NodeId start, Node
       }
     } else if (defer && cutoff < cutoff_for(v)) {
       // Past a provisional cut-off only: it may still matter.
+      if (deferred.size() >= std::numeric_limits<std::uint32_t>::max() - 1) {
+        throw Error(ErrorCode::internal, "search: more deferred edges than a queue entry can index");
+      }
       deferred.push_back({u, v, cutoff, order});
       push({cutoff + bound(v), v, static_cast<std::uint32_t>(deferred.size())});
       ++outcome.stats.deferred_edges;
