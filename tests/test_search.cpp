@@ -515,6 +515,29 @@ TEST(SearchDeferral, SameOutcomeAsThePlainSearchOnRandomGraphs) {
   EXPECT_GT(recosted, 100u);
 }
 
+// 0 -> 1 -> {4, 3 -> 4} -> 2 (the goal), both ways into 4 arriving at 6, on
+// nodes 0..4 of g; constant-time edges that honour the cut-off.
+EdgeFunction constant_edge(double a, int profile) {
+  EdgeFunction f;
+  f.a = a;
+  f.profile = profile;
+  return f;
+}
+
+void add_tie_graph(TestGraph& g, TestCosts& c) {
+  c.honour_cutoff = true;
+  g.add_edge(0, 1);
+  c.set(0, 1, constant_edge(1.0, 1));  // arrives at 1
+  g.add_edge(1, 4);
+  c.set(1, 4, constant_edge(5.0, 2));  // arrives at 6
+  g.add_edge(1, 3);
+  c.set(1, 3, constant_edge(1.0, 3));  // arrives at 2
+  g.add_edge(3, 4);
+  c.set(3, 4, constant_edge(4.0, 4));  // also arrives at 6
+  g.add_edge(4, 2);
+  c.set(4, 2, constant_edge(1.0, 5));  // 6 -> 7
+}
+
 // A deferred edge that matters: 1 -> 4 is past the provisional cut-off when 1
 // is expanded, and 1 -> 3 -> 4 reaches 4 at the same time first. The plain
 // search keeps 1 as 4's predecessor (its relaxation came first); the deferred
@@ -522,23 +545,7 @@ TEST(SearchDeferral, SameOutcomeAsThePlainSearchOnRandomGraphs) {
 TEST(SearchDeferral, ADeferredEdgeThatLaterMattersIsCostedAgainAndKeepsThePlainSearchsTie) {
   TestGraph g(5);
   TestCosts c;
-  c.honour_cutoff = true;
-  const auto constant = [](double a, int profile) {
-    EdgeFunction f;
-    f.a = a;
-    f.profile = profile;
-    return f;
-  };
-  g.add_edge(0, 1);
-  c.set(0, 1, constant(1.0, 1));  // arrives at 1
-  g.add_edge(1, 4);
-  c.set(1, 4, constant(5.0, 2));  // arrives at 6
-  g.add_edge(1, 3);
-  c.set(1, 3, constant(1.0, 3));  // arrives at 2
-  g.add_edge(3, 4);
-  c.set(3, 4, constant(4.0, 4));  // also arrives at 6
-  g.add_edge(4, 2);
-  c.set(4, 2, constant(1.0, 5));  // 6 -> 7
+  add_tie_graph(g, c);
   // Consistent: h(u) <= cost(u, v) + h(v) on every edge.
   const std::vector<double> bounds{4.0, 3.2, 0.0, 4.0, 1.0};
   const SearchOutcome plain = auvplan::time_dependent_search(g, 0, 2, 0.0, c, bounds);
@@ -570,25 +577,9 @@ TEST(SearchDeferral, ADeferredEdgeThatLaterMattersIsCostedAgainAndKeepsThePlainS
 TEST(SearchDeferral, AHeadWithAnInfiniteBoundIsNeverDeferred) {
   TestGraph g(6);
   TestCosts c;
-  c.honour_cutoff = true;
-  const auto constant = [](double a, int profile) {
-    EdgeFunction f;
-    f.a = a;
-    f.profile = profile;
-    return f;
-  };
-  g.add_edge(0, 1);
-  c.set(0, 1, constant(1.0, 1));
-  g.add_edge(1, 4);
-  c.set(1, 4, constant(5.0, 2));
-  g.add_edge(1, 3);
-  c.set(1, 3, constant(1.0, 3));
-  g.add_edge(3, 4);
-  c.set(3, 4, constant(4.0, 4));
-  g.add_edge(4, 2);
-  c.set(4, 2, constant(1.0, 5));
+  add_tie_graph(g, c);
   g.add_edge(1, 5);
-  c.set(1, 5, constant(10.0, 6));  // 5 has no way on
+  c.set(1, 5, constant_edge(10.0, 6));  // 5 has no way on
   const double no_bound = std::numeric_limits<double>::infinity();
   const std::vector<double> bounds{4.0, 3.2, 0.0, 4.0, 1.0, no_bound};
   const SearchOutcome plain = auvplan::time_dependent_search(g, 0, 2, 0.0, c, bounds);
