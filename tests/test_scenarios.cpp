@@ -282,6 +282,23 @@ TEST(RobustSearch, EqualsBruteForceOverAllSimplePathsForBothObjectives) {
   EXPECT_GT(routes, 100);  // the cases are not all without a route
 }
 
+// The same search outcome: route, objective, bound and label counts (not the flights).
+void expect_same_labels(const RobustSearchOutcome& a, const RobustSearchOutcome& b) {
+  ASSERT_EQ(a.status, b.status);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.profiles, b.profiles);
+  EXPECT_EQ(a.times, b.times);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(a.lower_bound, b.lower_bound);
+  EXPECT_EQ(a.stats.labels_created, b.stats.labels_created);
+  EXPECT_EQ(a.stats.labels_expanded, b.stats.labels_expanded);
+  EXPECT_EQ(a.stats.labels_superseded, b.stats.labels_superseded);
+  EXPECT_EQ(a.stats.labels_discarded, b.stats.labels_discarded);
+  EXPECT_EQ(a.stats.candidates, b.stats.candidates);
+  EXPECT_EQ(a.stats.pruned_by_bound, b.stats.pruned_by_bound);
+  EXPECT_EQ(a.stats.dominated, b.stats.dominated);
+}
+
 TEST(RobustSearch, SpeculationOnTheNextLabelsChangesOnlyTheBatches) {
   const std::uint64_t seed = test_seed();
   SCOPED_TRACE("AUVPLAN_TEST_SEED=" + std::to_string(seed));
@@ -306,19 +323,7 @@ TEST(RobustSearch, SpeculationOnTheNextLabelsChangesOnlyTheBatches) {
                        " lookahead " + std::to_string(lookahead));
           options.lookahead = lookahead;
           const RobustSearchOutcome o = robust_search(c.graph, 0, goal, depart, c.costs, options);
-          ASSERT_EQ(o.status, one.status);
-          EXPECT_EQ(o.nodes, one.nodes);
-          EXPECT_EQ(o.profiles, one.profiles);
-          EXPECT_EQ(o.times, one.times);
-          EXPECT_EQ(o.objective, one.objective);
-          EXPECT_EQ(o.lower_bound, one.lower_bound);
-          EXPECT_EQ(o.stats.labels_created, one.stats.labels_created);
-          EXPECT_EQ(o.stats.labels_expanded, one.stats.labels_expanded);
-          EXPECT_EQ(o.stats.labels_superseded, one.stats.labels_superseded);
-          EXPECT_EQ(o.stats.labels_discarded, one.stats.labels_discarded);
-          EXPECT_EQ(o.stats.candidates, one.stats.candidates);
-          EXPECT_EQ(o.stats.pruned_by_bound, one.stats.pruned_by_bound);
-          EXPECT_EQ(o.stats.dominated, one.stats.dominated);
+          expect_same_labels(o, one);
           if (o.stats.labels_expanded > 1) ++compared;
         }
       }
@@ -357,19 +362,7 @@ TEST(RobustSearch, EdgeLowerBoundsChangeOnlyTheFlights) {
           const RobustSearchOutcome without = robust_search(c.graph, 0, goal, depart, c.costs, options);
           options.edge_lower_bounds = c.edge_bounds;
           const RobustSearchOutcome with = robust_search(c.graph, 0, goal, depart, c.costs, options);
-          ASSERT_EQ(with.status, without.status);
-          EXPECT_EQ(with.nodes, without.nodes);
-          EXPECT_EQ(with.profiles, without.profiles);
-          EXPECT_EQ(with.times, without.times);
-          EXPECT_EQ(with.objective, without.objective);
-          EXPECT_EQ(with.lower_bound, without.lower_bound);
-          EXPECT_EQ(with.stats.labels_created, without.stats.labels_created);
-          EXPECT_EQ(with.stats.labels_expanded, without.stats.labels_expanded);
-          EXPECT_EQ(with.stats.labels_superseded, without.stats.labels_superseded);
-          EXPECT_EQ(with.stats.labels_discarded, without.stats.labels_discarded);
-          EXPECT_EQ(with.stats.candidates, without.stats.candidates);
-          EXPECT_EQ(with.stats.pruned_by_bound, without.stats.pruned_by_bound);
-          EXPECT_EQ(with.stats.dominated, without.stats.dominated);
+          expect_same_labels(with, without);
           if (lookahead == 1) {
             // Round by round the pairs left are a subset (cut-offs no larger); a
             // speculation's re-flights under a cap are not ordered so.
