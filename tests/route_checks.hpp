@@ -5,7 +5,9 @@
 // leg's profile is the best for its edge at its departure time.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,48 @@ inline void check_route_invariants(const Planner& planner, const PlanResult& r, 
 
 inline void check_route_invariants(const Planner& planner, const PlanResult& r) {
   check_route_invariants(planner, r, planner.mission().start, planner.mission().start_time);
+}
+
+// The kernel integrates several profiles of an edge in lockstep: each time
+// and step count must be that of integrating the profile alone, bit for bit,
+// with no cut-off and with one between the fastest and slowest profile.
+struct LockstepCounts {
+  int finite = 0;  // feasible profiles without a cut-off
+  int cut = 0;     // of those, the ones the cut-off stopped
+};
+inline LockstepCounts expect_lockstep_equals_alone(const EdgeTraverser& tr, Vec2 a, Vec2 b, double t0) {
+  LockstepCounts counts;
+  const std::size_t n = tr.profile_count();
+  const auto run = [&](std::size_t first, std::size_t count, double cutoff, double* out) {
+    TraverseCounters c;
+    tr.travel_times(a, b, t0, first, {out, count}, c, cutoff);
+    return c.integration_steps;
+  };
+  std::vector<double> all(n);
+  const std::uint64_t together = run(0, n, infeasible_time, all.data());
+  double lo = infeasible_time;
+  double hi = 0.0;
+  for (double t : all) {
+    if (std::isfinite(t)) lo = std::min(lo, t), hi = std::max(hi, t);
+  }
+  const double cutoff = lo < hi ? t0 + 0.5 * (lo + hi) : infeasible_time;
+  std::vector<double> all_cut(n);
+  const std::uint64_t together_cut = run(0, n, cutoff, all_cut.data());
+  std::uint64_t alone_steps = 0;
+  std::uint64_t alone_cut_steps = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    double alone = 0.0;
+    double alone_cut = 0.0;
+    alone_steps += run(p, 1, infeasible_time, &alone);
+    alone_cut_steps += run(p, 1, cutoff, &alone_cut);
+    EXPECT_EQ(all[p], alone) << "profile " << p;
+    EXPECT_EQ(all_cut[p], alone_cut) << "profile " << p << " under the cut-off";
+    counts.finite += std::isfinite(all[p]) ? 1 : 0;
+    counts.cut += std::isfinite(all[p]) && !std::isfinite(all_cut[p]) ? 1 : 0;
+  }
+  EXPECT_EQ(together, alone_steps);
+  EXPECT_EQ(together_cut, alone_cut_steps);
+  return counts;
 }
 
 }  // namespace auvplan::testing

@@ -48,7 +48,7 @@ TEST(CliPlan, RefineOnAndOff) {
   ASSERT_EQ(off.code, 0) << describe(off);
   const nlohmann::json a = nlohmann::json::parse(on.out);
   const nlohmann::json b = nlohmann::json::parse(off.out);
-  EXPECT_EQ(b.at("travel_time").get<double>(), 8.077024456467042);  // the graph route, as before refinement
+  EXPECT_EQ(b.at("travel_time").get<double>(), 8.077024456467045);  // the graph route, as before refinement
   EXPECT_EQ(b.at("graph_travel_time"), b.at("travel_time"));
   EXPECT_EQ(b.at("stats").at("refine_evaluations"), 0);
   EXPECT_EQ(b.at("stats").at("refine_seconds"), 0.0);

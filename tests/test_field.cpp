@@ -175,6 +175,55 @@ TEST(FieldMeanderingJet, SharedTrigonometryIsTheEquations) {
   }
 }
 
+// The traversal takes the phases inside a step from the step's start by angle
+// addition: within a few ulp of computing them, and computed exactly beyond
+// the polynomials' range.
+TEST(FieldMeanderingJet, PhasesNearAPointAreThePhasesThere) {
+  const std::uint64_t seed = auvplan::testing::test_seed();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937_64 rng(seed + 3);
+  std::uniform_real_distribution<double> ux(-2.0, 12.0), uy(-5.0, 5.0), ut(0.0, 400.0), ud(-1.0, 1.0);
+  double worst = 0.0;
+  for (int set = 0; set < 10; ++set) {
+    const MeanderingJetParameters p = set == 0 ? MeanderingJetParameters{} : random_jet_parameters(rng);
+    const MeanderingJetField jet(p);
+    for (int i = 0; i < 500; ++i) {
+      const double x = ux(rng);
+      const double t = ut(rng);
+      const double scale = i % 5 == 0 ? 5.0 : 0.4;  // every fifth beyond the polynomials' range
+      const double x2 = x + scale * ud(rng);
+      const double t2 = t + scale * ud(rng);
+      const auto near = jet.phases(x, t);
+      const auto exact = jet.phases(x2, t2);
+      const auto moved = jet.phases_near(near, x2, t2);
+      EXPECT_EQ(moved.x, x2);
+      EXPECT_EQ(moved.t, t2);
+      // phases() rounds the phases themselves (an ulp of |xi| or |phi|); the
+      // polynomials add a few ulp of 1.
+      const double xi = p.k * (x2 - p.c * t2);
+      const double phi = p.omega * t2 + p.theta;
+      const double tolerance = 4e-16 * (std::abs(xi) + std::abs(phi)) + 4e-15;
+      for (const auto& [a, b] : {std::pair{moved.sin_xi, exact.sin_xi}, std::pair{moved.cos_xi, exact.cos_xi},
+                                 std::pair{moved.sin_phi, exact.sin_phi}, std::pair{moved.cos_phi, exact.cos_phi}}) {
+        EXPECT_NEAR(a, b, tolerance) << "set " << set << " x " << x << " -> " << x2 << " t " << t << " -> " << t2;
+        worst = std::max(worst, std::abs(a - b));
+      }
+      const double y = uy(rng);
+      const Vec2 v = jet.band_mean_at(moved, y, 0.5);
+      const Vec2 w = jet.band_mean_weighted(x2, y, t2, 0.5);
+      // The velocity's derivatives along the phases are a few units at most.
+      EXPECT_NEAR(v.x, w.x, 100.0 * tolerance);
+      EXPECT_NEAR(v.y, w.y, 100.0 * tolerance);
+    }
+    // Far away, the phases are computed: the same bits.
+    const auto near = jet.phases(1.0, 2.0);
+    const auto far = jet.phases_near(near, 9.0, 2.0);
+    EXPECT_EQ(far.sin_xi, jet.phases(9.0, 2.0).sin_xi);
+    EXPECT_EQ(far.cos_phi, jet.phases(9.0, 2.0).cos_phi);
+  }
+  EXPECT_GT(worst, 0.0);  // the polynomials did run (and differ in the last bits)
+}
+
 TEST(FieldMeanderingJet, SurfaceLayerIsEquationsFourToSix) {
   const std::uint64_t seed = auvplan::testing::test_seed();
   SCOPED_TRACE("seed " + std::to_string(seed));

@@ -15,6 +15,8 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <numbers>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
@@ -24,6 +26,7 @@
 
 #include "auvplan/auvplan.hpp"
 #include "field/analytic_fields.hpp"
+#include "route_checks.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -677,6 +680,31 @@ TEST(LofotenForecast, RoutesStayInTheWaterAndOffTheBottom) {
 // least depth of samples about 1 km apart, and the bilinear depth between two
 // samples can be lower than both; on this mission leg 4 kept 9.55 m of a 10 m
 // margin. It now clips at the shallowest corner of every cell it samples.)
+// The NetCDF kernel's lockstep integration (expect_lockstep_equals_alone) on
+// edges of the Lofoten grid: tabulated bands, bottom-clipped ones, land.
+TEST(LofotenForecast, LockstepProfilesEqualOneAtATime) {
+  const Scratch dir("lofoten-lockstep");
+  const Planner planner(auvplan::read_mission(lofoten_mission(dir)));
+  const Mission& m = planner.mission();
+  const std::uint64_t seed = auvplan::testing::test_seed();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937_64 rng(seed + 11);
+  std::uniform_real_distribution<double> ux(m.region.x_min, m.region.x_max), uy(m.region.y_min, m.region.y_max),
+      ua(0.0, 2.0 * std::numbers::pi), ut(0.0, 12.0 * 3600.0);
+  auvplan::testing::LockstepCounts total;
+  for (int i = 0; i < 60; ++i) {
+    SCOPED_TRACE("edge " + std::to_string(i));
+    const Vec2 a{ux(rng), uy(rng)};
+    const double angle = ua(rng);
+    const Vec2 b{a.x + m.grid.spacing * std::cos(angle), a.y + m.grid.spacing * std::sin(angle)};
+    const auto counts = auvplan::testing::expect_lockstep_equals_alone(planner.traverser(), a, b, m.start_time + ut(rng));
+    total.finite += counts.finite;
+    total.cut += counts.cut;
+  }
+  EXPECT_GT(total.finite, 100);
+  EXPECT_GT(total.cut, 10);
+}
+
 TEST(LofotenForecast, BottomMarginHoldsAllAlongEachLeg) {
   const Scratch dir("lofoten_bottom");
   write_text(dir.file("lofoten.xml"), lofoten_xml(LofotenSpec{}));

@@ -159,7 +159,7 @@ TEST(RefinePaperMission, RefineOffIsTheGraphSearchBitForBit) {
   const Planner planner(m);
   const PlanResult off = planner.plan();
   ASSERT_EQ(off.status, SearchStatus::ok);
-  EXPECT_EQ(off.travel_time, 8.077024456467042);  // the graph optimum (docs/file-formats.md)
+  EXPECT_EQ(off.travel_time, 8.077024456467045);  // the graph optimum (docs/file-formats.md)
   EXPECT_EQ(off.legs.size(), 14u);
   EXPECT_EQ(off.stats.refine_seconds, 0.0);
   // The request's choice wins over the mission's.

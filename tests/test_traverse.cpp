@@ -25,6 +25,7 @@
 #include "auvplan/profiles.hpp"
 #include "auvplan/traverse.hpp"
 #include "field/analytic_fields.hpp"
+#include "route_checks.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -719,30 +720,75 @@ TEST(EdgeTraverser, CutoffNeverChangesReturnedTimes) {
               static_cast<int>(full_steps));
 }
 
+// The generic kernel (virtual calls) runs the static kernels' arithmetic: the
+// same bits for the uniform field; on the jet, whose static kernel takes the
+// phases inside a step by angle addition, within rounding and about as many steps.
 TEST(EdgeTraverser, GenericKernelMatchesStaticKernel) {
-  const auto jet = paper_jet();
   const auto profiles = paper_profiles();
-  const EdgeTraverser direct(jet, profiles, default_settings());
-  const EdgeTraverser generic(std::make_shared<ForwardingField>(jet), profiles, default_settings());
   const std::uint64_t seed = auvplan::testing::test_seed();
   SCOPED_TRACE("seed " + std::to_string(seed));
-  std::mt19937_64 rng(seed + 1);
-  std::uniform_real_distribution<double> ux(0.0, 10.0), uy(-4.0, 4.0), ua(0.0, 2.0 * kPi), ut(0.0, 10.0);
-  for (int i = 0; i < 50; ++i) {
-    const Vec2 a{ux(rng), uy(rng)};
-    const double angle = ua(rng);
-    const Vec2 b{a.x + 0.8 * std::cos(angle), a.y + 0.8 * std::sin(angle)};
-    const double t0 = ut(rng);
+  for (const bool on_jet : {false, true}) {
+    SCOPED_TRACE(on_jet ? "jet" : "uniform");
+    const auto field = on_jet ? paper_jet() : uniform(0.2, -0.1, 0.3, 0.7);
+    const EdgeTraverser direct(field, profiles, default_settings());
+    const EdgeTraverser generic(std::make_shared<ForwardingField>(field), profiles, default_settings());
+    std::mt19937_64 rng(seed + 1);
+    std::uniform_real_distribution<double> ux(0.0, 10.0), uy(-4.0, 4.0), ua(0.0, 2.0 * kPi), ut(0.0, 10.0);
     TraverseCounters c1, c2;
-    const auto t1 = all_times(direct, a, b, t0, c1);
-    const auto t2 = all_times(generic, a, b, t0, c2);
-    for (std::size_t p = 0; p < t1.size(); ++p) {
-      if (std::isfinite(t1[p]) || std::isfinite(t2[p])) {
-        EXPECT_NEAR(t1[p], t2[p], 1e-13 * t1[p]);
+    for (int i = 0; i < 50; ++i) {
+      const Vec2 a{ux(rng), uy(rng)};
+      const double angle = ua(rng);
+      const Vec2 b{a.x + 0.8 * std::cos(angle), a.y + 0.8 * std::sin(angle)};
+      const double t0 = ut(rng);
+      const auto t1 = all_times(direct, a, b, t0, c1);
+      const auto t2 = all_times(generic, a, b, t0, c2);
+      for (std::size_t p = 0; p < t1.size(); ++p) {
+        if (on_jet && (std::isfinite(t1[p]) || std::isfinite(t2[p]))) {
+          EXPECT_NEAR(t1[p], t2[p], 1e-13 * t1[p]);
+        } else {
+          EXPECT_EQ(t1[p], t2[p]) << "edge " << i << " profile " << p;
+        }
       }
     }
     EXPECT_EQ(c1.profile_evaluations, c2.profile_evaluations);
-    EXPECT_EQ(c1.integration_steps, c2.integration_steps);
+    if (on_jet) {
+      EXPECT_NEAR(static_cast<double>(c1.integration_steps), static_cast<double>(c2.integration_steps),
+                  0.01 * static_cast<double>(c2.integration_steps));
+    } else {
+      EXPECT_EQ(c1.integration_steps, c2.integration_steps);
+    }
+  }
+}
+
+// Lockstep integration (expect_lockstep_equals_alone) on every kernel: the
+// jet's, the uniform field's, the generic one's (forwarding and swirl).
+TEST(EdgeTraverser, LockstepProfilesEqualOneAtATime) {
+  const std::uint64_t seed = auvplan::testing::test_seed();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  const auto jet = paper_jet();
+  const std::vector<std::shared_ptr<const CurrentField>> fields{
+      jet, uniform(0.2, -0.1, 0.3, 0.7), std::make_shared<ForwardingField>(jet), std::make_shared<SwirlField>()};
+  for (const auto& field : fields) {
+    SCOPED_TRACE(field->model_name());
+    // Speeds through the water of their own, so that even a depth-independent
+    // field integrates every profile (and the cut-off stops some).
+    std::vector<DiveProfile> profiles = paper_profiles();
+    for (std::size_t p = 0; p < profiles.size(); ++p) profiles[p].speed = 0.3 + 0.02 * static_cast<double>(p % 7);
+    const EdgeTraverser tr(field, profiles, default_settings());
+    std::mt19937_64 rng(seed + 7);
+    std::uniform_real_distribution<double> ux(0.0, 10.0), uy(-4.0, 4.0), ua(0.0, 2.0 * kPi), ut(0.0, 10.0);
+    auvplan::testing::LockstepCounts total;
+    for (int i = 0; i < 40; ++i) {
+      SCOPED_TRACE("edge " + std::to_string(i));
+      const Vec2 a{ux(rng), uy(rng)};
+      const double angle = ua(rng);
+      const Vec2 b{a.x + 0.8 * std::cos(angle), a.y + 0.8 * std::sin(angle)};
+      const auto counts = auvplan::testing::expect_lockstep_equals_alone(tr, a, b, ut(rng));
+      total.finite += counts.finite;
+      total.cut += counts.cut;
+    }
+    EXPECT_GT(total.finite, 200);
+    EXPECT_GT(total.cut, 20);
   }
 }
 

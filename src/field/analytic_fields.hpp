@@ -60,27 +60,58 @@ class MeanderingJetField final : public CurrentField {
     return p_.B0 + p_.epsilon * std::cos(p_.omega * t + p_.theta);
   }
 
+  /// The jet's two phases at (x, t), xi = k (x - c t) and phi = omega t + theta,
+  /// with their sines and cosines: all of the band mean's trigonometry.
+  struct Phases {
+    double x = 0.0;
+    double t = 0.0;
+    double sin_xi = 0.0;
+    double cos_xi = 1.0;
+    double sin_phi = 0.0;
+    double cos_phi = 1.0;
+  };
+  [[nodiscard]] Phases phases(double x, double t) const noexcept {
+    const double xi = p_.k * (x - p_.c * t);
+    const double phi = p_.omega * t + p_.theta;
+    return {x, t, std::sin(xi), std::cos(xi), std::sin(phi), std::cos(phi)};
+  }
+  /// The phases at (x, t) from those at a nearby point by angle addition, with
+  /// the small differences' sines and cosines as polynomials (a sincos costs
+  /// several times more). Within a few units in the last place of phases(x, t);
+  /// computed exactly when a difference exceeds the polynomials' range.
+  [[nodiscard]] Phases phases_near(const Phases& near, double x, double t) const noexcept {
+    const double dt = t - near.t;
+    const double d_xi = p_.k * ((x - near.x) - p_.c * dt);
+    const double d_phi = p_.omega * dt;
+    if (!(std::abs(d_xi) <= small_angle_limit) || !(std::abs(d_phi) <= small_angle_limit)) return phases(x, t);
+    Phases out{x, t, 0.0, 0.0, 0.0, 0.0};
+    rotate(near.sin_xi, near.cos_xi, d_xi, out.sin_xi, out.cos_xi);
+    rotate(near.sin_phi, near.cos_phi, d_phi, out.sin_phi, out.cos_phi);
+    return out;
+  }
+
   /// The band mean for a band of surface-layer weight `weight`
-  /// (surface_layer_band_weight): the traversal's hot path. B(t) and W(t)
-  /// share one sincos when d = 2 (cos(2 omega t) from the double angle of
-  /// omega t + theta); equal to band_mean up to rounding.
-  [[nodiscard]] Vec2 band_mean_weighted(double x, double y, double t, double weight) const noexcept {
-    double B = 0.0;
+  /// (surface_layer_band_weight) at y and the phases of (x, t): the
+  /// traversal's hot path. B(t) and W(t) share one sincos when d = 2
+  /// (cos(2 omega t) from the double angle of omega t + theta); equal to
+  /// band_mean up to rounding.
+  [[nodiscard]] Vec2 band_mean_at(const Phases& ph, double y, double weight) const noexcept {
+    double B = p_.B0 + p_.epsilon * ph.cos_phi;
     double W = 0.0;
     if (double_frequency_wind_) {
-      const double phi = p_.omega * t + p_.theta;
-      const double s = std::sin(phi);
-      const double c = std::cos(phi);
-      B = p_.B0 + p_.epsilon * c;
+      const double s = ph.sin_phi;
+      const double c = ph.cos_phi;
       // cos(2 omega t) = cos(2 phi) cos(2 theta) + sin(2 phi) sin(2 theta)
       W = p_.W0 * ((c - s) * (c + s) * cos_2theta_ + 2.0 * s * c * sin_2theta_);
     } else {
-      B = meander_amplitude(t);
-      W = weight != 0.0 ? wind_amplitude(t) : 0.0;
+      W = weight != 0.0 ? wind_amplitude(ph.t) : 0.0;
     }
-    Vec2 v = jet_velocity_with_amplitude(x, y, t, B);
+    Vec2 v = jet_velocity_from_phase(y, ph.sin_xi, ph.cos_xi, B);
     v.x += W * weight;
     return v;
+  }
+  [[nodiscard]] Vec2 band_mean_weighted(double x, double y, double t, double weight) const noexcept {
+    return band_mean_at(phases(x, t), y, weight);
   }
 
   Vec2 velocity(double x, double y, double z, double t) const override {
@@ -142,8 +173,10 @@ class MeanderingJetField final : public CurrentField {
   // The jet of eq. (3) for a given meander amplitude B = B(t).
   [[nodiscard]] Vec2 jet_velocity_with_amplitude(double x, double y, double t, double B) const noexcept {
     const double xi = p_.k * (x - p_.c * t);
-    const double s = std::sin(xi);
-    const double cs = std::cos(xi);
+    return jet_velocity_from_phase(y, std::sin(xi), std::cos(xi), B);
+  }
+  // The same from sin and cos of the phase xi = k (x - c t).
+  [[nodiscard]] Vec2 jet_velocity_from_phase(double y, double s, double cs, double B) const noexcept {
     const double kBs = p_.k * B * s;
     const double D2 = 1.0 + kBs * kBs;
     const double inv_D = 1.0 / std::sqrt(D2);
@@ -156,6 +189,27 @@ class MeanderingJetField final : public CurrentField {
     // d(eta)/dx = k B sin(xi) / D - eta * k^3 B^2 sin(xi) cos(xi) / D^2
     const double deta_dx = kBs * inv_D - eta * p_.k * kBs * (p_.k * B * cs) * (inv_D * inv_D);
     return {sech2 * inv_D, -sech2 * deta_dx};
+  }
+
+  // sin(a + d) and cos(a + d) from sin a, cos a and |d| <= small_angle_limit:
+  // Taylor polynomials for sin d and cos d - 1 whose remainders (below
+  // 0.5^15 / 15! and 0.5^16 / 16!) lie under half a unit in the last place.
+  static constexpr double small_angle_limit = 0.5;
+  static void rotate(double sin_a, double cos_a, double d, double& sin_out, double& cos_out) noexcept {
+    const double d2 = d * d;
+    const double sin_d =
+        d * (1.0 + d2 * (-1.0 / 6.0 +
+                         d2 * (1.0 / 120.0 +
+                               d2 * (-1.0 / 5040.0 +
+                                     d2 * (1.0 / 362880.0 + d2 * (-1.0 / 39916800.0 + d2 * (1.0 / 6227020800.0)))))));
+    const double cos_d_minus_1 =
+        d2 * (-0.5 + d2 * (1.0 / 24.0 +
+                           d2 * (-1.0 / 720.0 +
+                                 d2 * (1.0 / 40320.0 +
+                                       d2 * (-1.0 / 3628800.0 +
+                                             d2 * (1.0 / 479001600.0 + d2 * (-1.0 / 87178291200.0)))))));
+    sin_out = sin_a + (sin_a * cos_d_minus_1 + cos_a * sin_d);
+    cos_out = cos_a + (cos_a * cos_d_minus_1 - sin_a * sin_d);
   }
 
   MeanderingJetParameters p_;

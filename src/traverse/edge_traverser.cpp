@@ -125,18 +125,30 @@ struct NoLocationCache {};
 struct NoColumnMemo {
   void reset() noexcept {}
 };
+struct NoPhases {};
 
 // Integrates dt/ds = 1/g along the edge with the embedded Dormand-Prince 5(4)
-// pair and step-size control, one profile at a time. The local error of each
-// step is held below tolerance * h * pace, so the relative error of the travel
+// pair and step-size control, for each profile. The local error of each step
+// is held below tolerance * h * pace, so the relative error of the travel
 // time stays near `tolerance` even where the pace changes fast (close to the
 // crab limit or to a stall). A stage that lands where the edge is infeasible
 // makes the step shrink; only when it persists at a tiny step is the edge
 // infeasible. `Field` is the concrete model, so band_mean binds statically.
+//
+// The stages of one integration form a chain of dependent evaluations (each
+// stage's time needs the previous paces), so one integration alone leaves
+// the core waiting on sincos, exp, sqrt and divisions. Up to `lanes`
+// profiles are therefore integrated in lockstep, stage by stage: each lane
+// runs exactly the arithmetic of integrating its profile alone (its own
+// steps, rejections and cut-off), so the results are bit-identical to one
+// profile at a time, while the lanes' independent chains overlap.
 template <class Field>
 void integrate_edge(const CurrentField& base, const TraverseSettings& settings, Vec2 a, Vec2 b, double t0,
                     double cutoff, const DiveProfile* profiles, const Vec2* const* band_tables, std::size_t count,
                     double* out, TraverseCounters& counters) {
+  constexpr bool netcdf = std::is_same_v<Field, field::NetcdfField>;
+  constexpr bool jet = std::is_same_v<Field, field::MeanderingJetField>;
+  using Phases = std::conditional_t<jet, field::MeanderingJetField::Phases, NoPhases>;
   const Field& field = static_cast<const Field&>(base);
   const Vec2 delta = b - a;
   const double length = norm(delta);
@@ -155,7 +167,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   // result still compares exactly with any other cut-off.
   const Region box{std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y)};
   double current_bound = 0.0;
-  if constexpr (std::is_same_v<Field, field::NetcdfField>) {
+  if constexpr (netcdf) {
     current_bound = field.speed_bound_near(box);
   } else {
     current_bound = base.speed_bound(box);
@@ -172,155 +184,266 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   std::size_t seen_profile[remembered];
   std::uint64_t seen_steps[remembered];
   std::size_t seen_count = 0;
-  [[maybe_unused]] std::conditional_t<std::is_same_v<Field, field::NetcdfField>, LocationCache, NoLocationCache>
-      locations;
-  [[maybe_unused]] std::conditional_t<std::is_same_v<Field, field::NetcdfField>, field::NetcdfField::ColumnMemo,
-                                      NoColumnMemo>
-      column_memo;
+  [[maybe_unused]] std::conditional_t<netcdf, LocationCache, NoLocationCache> locations;
   // The cell of the edge's start: where most of a short edge's points are
   // (a function of the edge alone, so every executor locates alike).
   [[maybe_unused]] std::size_t start_cell = 0;
-  if constexpr (std::is_same_v<Field, field::NetcdfField>) start_cell = field.cell_of(a.x, a.y);
-  for (std::size_t p = 0; p < count; ++p) {
-    const auto band = clip_to_bottom(profiles[p], environment, settings);
-    if (!band) {
-      out[p] = infeasible_time;
-      continue;
-    }
-    // Once per (edge, profile): the profile's own speed through the water, if it has one.
-    const double V = profiles[p].speed > 0.0 ? profiles[p].speed : settings.vehicle_speed;
-    const double top = band->climb_to;
-    const double bottom = band->dive_to;
-    BandSignature signature = band_signature(field, top, bottom);
-    signature.speed = V;
-    std::size_t same = seen_count;
-    for (std::size_t q = 0; q < seen_count; ++q) {
-      if (seen[q] == signature) {
-        same = q;
-        break;
-      }
-    }
-    if (same < seen_count) {
-      out[p] = out[seen_profile[same]];
-      counters.integration_steps += seen_steps[same];
-      continue;
-    }
-    // A band not clipped by the bottom has its band means tabulated per column.
+  if constexpr (netcdf) start_cell = field.cell_of(a.x, a.y);
+
+  // One integration in flight: its profile's band and speed, the DP state
+  // (arc length s, time t, step h, first-same-as-last pace k1) and the
+  // stages of the step being attempted.
+  struct Lane {
+    std::size_t profile = 0;
+    double V = 0.0;
+    double top = 0.0;
+    double bottom = 0.0;
+    double weight = 0.0;  // the jet band's surface-layer weight (band_signature)
     const Vec2* table = nullptr;
-    if constexpr (std::is_same_v<Field, field::NetcdfField>) {
-      if (band_tables != nullptr && top == profiles[p].climb_to && bottom == profiles[p].dive_to) {
-        table = band_tables[p];
-      }
-      if (table == nullptr) column_memo.reset();
-    } else {
-      (void)band_tables;
-    }
-    // Pace dt/ds at arc length s and time t; 0 flags infeasibility (NaN
-    // currents, outside the data, compare false and land there too).
-    const auto pace = [&](double s, double t) noexcept {
-      const double f = s / length;
-      const double x = a.x + f * delta.x;
-      const double y = a.y + f * delta.y;
-      Vec2 c;
-      if constexpr (std::is_same_v<Field, field::NetcdfField>) {
-        const field::NetcdfField::Stencil& where =
-            locations.at(s, [&] { return field.locate_point(x, y, start_cell); });
-        c = table != nullptr ? field.band_mean_tabulated(where, t, table) : field.band_mean(where, top, bottom, t, column_memo);
-      } else if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
-        c = field.band_mean_weighted(x, y, t, signature.first);  // the band's surface-layer weight
-      } else {
-        c = field.band_mean(x, y, top, bottom, t);
-      }
-      const GroundSpeed g = ground_speed(c, e, V);
-      return g.feasible ? 1.0 / g.value : 0.0;
-    };
-    // The ground speed is at most V + the current along the edge. On the jet
-    // that is bounded per component (|e.x| u_max + |e.y| v_max <= |c|_max),
-    // and a deep band's components miss the wind.
-    double band_bound = current_bound;
-    if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
-      const Vec2 c = field.component_bounds(box, signature.first);
-      band_bound = std::min(current_bound, std::abs(e.x) * c.x + std::abs(e.y) * c.y);
-    }
-    const double least_pace = 0.99 / (V + band_bound);
+    double least_pace = 0.0;
     double s = 0.0;
-    double t = t0;
-    double least = length * least_pace;  // the largest "least arrival" so far, as elapsed time
-    double k1 = t0 + least > cutoff ? 0.0 : pace(0.0, t0);  // 0: infeasible, as pace reports it
-    bool feasible = k1 != 0.0;
-    // The first step follows the pace's rate of change at the start (as ode45
-    // picks its first step): a long first step whose error estimate is small by
-    // accident would otherwise be accepted where the pace changes fast.
-    double h = h_max;
-    if (feasible) {
-      const double d = 1e-4 * length;
-      const double kd = pace(d, t0 + d * k1);
-      const double rate = kd != 0.0 ? std::abs(kd - k1) / (d * k1) : 1.0 / d;
-      if (rate > 0.0) h = std::clamp(0.8 * tolerance_root / rate, h_min, h_max);
-    }
+    double t = 0.0;
+    double least = 0.0;  // the largest "least arrival" so far, as elapsed time
+    double k1 = 0.0;
+    double h = 0.0;
+    double k2 = 0, k3 = 0, k4 = 0, k5 = 0, k6 = 0, k7 = 0, t_next = 0;
     std::uint64_t attempts = 0;
-    while (feasible && s < length) {
-      if (attempts >= static_cast<std::uint64_t>(settings.max_steps)) {
-        feasible = false;  // the pace varies too wildly to resolve: treat as infeasible
-        break;
-      }
-      ++attempts;
-      // A step that would leave a sliver of the edge (rounding) takes it all.
-      const bool last = s + h >= length * (1.0 - 1e-9);
-      if (last) h = length - s;
-      double k2 = 0, k3 = 0, k4 = 0, k5 = 0, k6 = 0, k7 = 0, t_next = 0;
-      bool stages_ok = (k2 = pace(s + dp::c2 * h, t + h * dp::a21 * k1)) != 0.0 &&
-                       (k3 = pace(s + dp::c3 * h, t + h * (dp::a31 * k1 + dp::a32 * k2))) != 0.0 &&
-                       (k4 = pace(s + dp::c4 * h, t + h * (dp::a41 * k1 + dp::a42 * k2 + dp::a43 * k3))) != 0.0 &&
-                       (k5 = pace(s + dp::c5 * h,
-                                  t + h * (dp::a51 * k1 + dp::a52 * k2 + dp::a53 * k3 + dp::a54 * k4))) != 0.0 &&
-                       (k6 = pace(s + h, t + h * (dp::a61 * k1 + dp::a62 * k2 + dp::a63 * k3 + dp::a64 * k4 +
-                                                  dp::a65 * k5))) != 0.0;
-      if (stages_ok) {
-        t_next = t + h * (dp::b1 * k1 + dp::b3 * k3 + dp::b4 * k4 + dp::b5 * k5 + dp::b6 * k6);
-        stages_ok = (k7 = pace(last ? length : s + h, t_next)) != 0.0;
-      }
-      if (!stages_ok) {
-        if (h <= h_min) feasible = false;
-        h = std::max(0.25 * h, h_min);
+    std::size_t seen_slot = remembered;  // where its step count is remembered, if it is
+    bool last = false;
+    bool stages_ok = false;
+    bool feasible = false;
+    bool active = false;
+    [[maybe_unused]] std::conditional_t<netcdf, field::NetcdfField::ColumnMemo, NoColumnMemo> column_memo;
+    // The jet's phases at (s, t), and at the step's end (k7) until it is accepted.
+    [[maybe_unused]] Phases anchor;
+    [[maybe_unused]] Phases next_anchor;
+  };
+  // Pace dt/ds at arc length s and time t; 0 flags infeasibility (NaN
+  // currents, outside the data, compare false and land there too). On the
+  // jet, the ends of steps (`exact`, where their phases are kept) have their
+  // phases computed; the stages inside a step take them from the step's start.
+  const auto pace = [&](Lane& lane, double s, double t, [[maybe_unused]] Phases* exact) noexcept {
+    const double f = s / length;
+    const double x = a.x + f * delta.x;
+    const double y = a.y + f * delta.y;
+    Vec2 c;
+    if constexpr (netcdf) {
+      const field::NetcdfField::Stencil& where = locations.at(s, [&] { return field.locate_point(x, y, start_cell); });
+      c = lane.table != nullptr ? field.band_mean_tabulated(where, t, lane.table)
+                                : field.band_mean(where, lane.top, lane.bottom, t, lane.column_memo);
+    } else if constexpr (jet) {
+      const Phases phases = exact != nullptr ? field.phases(x, t) : field.phases_near(lane.anchor, x, t);
+      if (exact != nullptr) *exact = phases;
+      c = field.band_mean_at(phases, y, lane.weight);
+    } else {
+      c = field.band_mean(x, y, lane.top, lane.bottom, t);
+    }
+    const GroundSpeed g = ground_speed(c, e, lane.V);
+    return g.feasible ? 1.0 / g.value : 0.0;
+  };
+  const auto finish = [&](Lane& lane) noexcept {
+    counters.integration_steps += lane.attempts;
+    out[lane.profile] = lane.feasible ? std::max(lane.t - t0, lane.least) : infeasible_time;
+    if (lane.seen_slot < remembered) seen_steps[lane.seen_slot] = lane.attempts;
+    lane.active = false;
+    lane.stages_ok = false;
+  };
+
+  // Profiles are taken in blocks; `source` says, per profile of the block,
+  // whether it is integrated (integrate), infeasible on this edge, or a copy
+  // of the remembered band in that slot.
+  constexpr std::size_t block = 64;
+  constexpr std::size_t integrate = remembered;
+  constexpr std::size_t infeasible = remembered + 1;
+  std::size_t source[block];
+  constexpr std::size_t lanes = netcdf ? 2 : 4;
+  Lane lane[lanes];
+  for (std::size_t first = 0; first < count; first += block) {
+    const std::size_t n = std::min(block, count - first);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t p = first + i;
+      const auto band = clip_to_bottom(profiles[p], environment, settings);
+      if (!band) {
+        source[i] = infeasible;
         continue;
       }
-      const double error =
-          std::abs(h * (dp::e1 * k1 + dp::e3 * k3 + dp::e4 * k4 + dp::e5 * k5 + dp::e6 * k6 + dp::e7 * k7));
-      const double allowed = tolerance * h * std::max(k1, k7);
-      // At the smallest step the error estimate is taken as it is (a square-root
-      // kink at the crab limit never meets it), but time must still advance.
-      const bool accepted = (error <= allowed || h <= h_min) && t_next >= t;
-      if (!accepted) {
-        if (h <= h_min) {
-          feasible = false;  // the step cannot even keep time monotone: a near-stall singularity
-          break;
-        }
-      } else {
-        s = last ? length : s + h;
-        t = t_next;
-        k1 = k7;  // first same as last
-        least = std::max(least, (t - t0) + (length - s) * least_pace);
-        if (t0 + least > cutoff) {
-          // Too late to matter: the time only grows from here, at least this
-          // much. Compared as the search will see the arrival (departure +
-          // travel time), so a caller can tell exactly whether a result holds
-          // under a smaller cutoff.
-          feasible = false;
+      BandSignature signature = band_signature(field, band->climb_to, band->dive_to);
+      signature.speed = profiles[p].speed > 0.0 ? profiles[p].speed : settings.vehicle_speed;
+      source[i] = integrate;
+      for (std::size_t q = 0; q < seen_count; ++q) {
+        if (seen[q] == signature) {
+          source[i] = q;
           break;
         }
       }
-      double factor = error == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(allowed / error, 0.2), 0.2, 5.0);
-      if (!accepted) factor = std::min(factor, 0.5);
-      h = std::clamp(h * factor, h_min, h_max);
+      if (source[i] == integrate && seen_count < remembered) {
+        seen[seen_count] = signature;
+        seen_profile[seen_count] = p;
+        ++seen_count;
+      }
     }
-    counters.integration_steps += attempts;
-    out[p] = feasible ? std::max(t - t0, least) : infeasible_time;
-    if (seen_count < remembered) {
-      seen[seen_count] = signature;
-      seen_profile[seen_count] = p;
-      seen_steps[seen_count] = attempts;
-      ++seen_count;
+    // Starts the next profile of the block that is integrated; false when none is left.
+    std::size_t next = 0;
+    const auto start = [&](Lane& ln) noexcept {
+      while (next < n) {
+        const std::size_t i = next++;
+        if (source[i] != integrate) continue;
+        const std::size_t p = first + i;
+        const DiveProfile band = *clip_to_bottom(profiles[p], environment, settings);
+        ln.profile = p;
+        // Once per (edge, profile): the profile's own speed through the water, if it has one.
+        ln.V = profiles[p].speed > 0.0 ? profiles[p].speed : settings.vehicle_speed;
+        ln.top = band.climb_to;
+        ln.bottom = band.dive_to;
+        ln.weight = band_signature(field, ln.top, ln.bottom).first;
+        ln.seen_slot = remembered;
+        for (std::size_t q = 0; q < seen_count; ++q) {
+          if (seen_profile[q] == p) ln.seen_slot = q;
+        }
+        // A band not clipped by the bottom has its band means tabulated per column.
+        ln.table = nullptr;
+        if constexpr (netcdf) {
+          if (band_tables != nullptr && ln.top == profiles[p].climb_to && ln.bottom == profiles[p].dive_to) {
+            ln.table = band_tables[p];
+          }
+          if (ln.table == nullptr) ln.column_memo.reset();
+        } else {
+          (void)band_tables;
+        }
+        // The ground speed is at most V + the current along the edge. On the jet
+        // that is bounded per component (|e.x| u_max + |e.y| v_max <= |c|_max),
+        // and a deep band's components miss the wind.
+        double band_bound = current_bound;
+        if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
+          const Vec2 c = field.component_bounds(box, ln.weight);
+          band_bound = std::min(current_bound, std::abs(e.x) * c.x + std::abs(e.y) * c.y);
+        }
+        ln.least_pace = 0.99 / (ln.V + band_bound);
+        ln.s = 0.0;
+        ln.t = t0;
+        ln.least = length * ln.least_pace;
+        ln.k1 = t0 + ln.least > cutoff ? 0.0 : pace(ln, 0.0, t0, &ln.anchor);  // 0: infeasible, as pace reports it
+        ln.feasible = ln.k1 != 0.0;
+        ln.attempts = 0;
+        // The first step follows the pace's rate of change at the start (as ode45
+        // picks its first step): a long first step whose error estimate is small by
+        // accident would otherwise be accepted where the pace changes fast.
+        ln.h = h_max;
+        if (ln.feasible) {
+          const double d = 1e-4 * length;
+          const double kd = pace(ln, d, t0 + d * ln.k1, nullptr);
+          const double rate = kd != 0.0 ? std::abs(kd - ln.k1) / (d * ln.k1) : 1.0 / d;
+          if (rate > 0.0) ln.h = std::clamp(0.8 * tolerance_root / rate, h_min, h_max);
+        }
+        ln.active = true;
+        if (ln.feasible && ln.s < length) return true;
+        finish(ln);
+      }
+      return false;
+    };
+    std::size_t running = 0;
+    for (Lane& ln : lane) running += start(ln) ? 1 : 0;
+    while (running > 0) {
+      for (Lane& ln : lane) {
+        if (!ln.active) continue;
+        ln.stages_ok = false;
+        if (ln.attempts >= static_cast<std::uint64_t>(settings.max_steps)) {
+          ln.feasible = false;  // the pace varies too wildly to resolve: treat as infeasible
+          continue;
+        }
+        ++ln.attempts;
+        // A step that would leave a sliver of the edge (rounding) takes it all.
+        ln.last = ln.s + ln.h >= length * (1.0 - 1e-9);
+        if (ln.last) ln.h = length - ln.s;
+        ln.stages_ok = true;
+      }
+      // The stages, one at a time across the lanes; a lane whose stage lands
+      // where the edge is infeasible skips the rest of its step.
+      for (Lane& ln : lane) {
+        if (ln.stages_ok) ln.stages_ok = (ln.k2 = pace(ln, ln.s + dp::c2 * ln.h, ln.t + ln.h * dp::a21 * ln.k1, nullptr)) != 0.0;
+      }
+      for (Lane& ln : lane) {
+        if (ln.stages_ok) {
+          ln.stages_ok = (ln.k3 = pace(ln, ln.s + dp::c3 * ln.h, ln.t + ln.h * (dp::a31 * ln.k1 + dp::a32 * ln.k2), nullptr)) != 0.0;
+        }
+      }
+      for (Lane& ln : lane) {
+        if (ln.stages_ok) {
+          ln.stages_ok = (ln.k4 = pace(ln, ln.s + dp::c4 * ln.h,
+                                       ln.t + ln.h * (dp::a41 * ln.k1 + dp::a42 * ln.k2 + dp::a43 * ln.k3), nullptr)) != 0.0;
+        }
+      }
+      for (Lane& ln : lane) {
+        if (ln.stages_ok) {
+          ln.stages_ok = (ln.k5 = pace(ln, ln.s + dp::c5 * ln.h,
+                                       ln.t + ln.h * (dp::a51 * ln.k1 + dp::a52 * ln.k2 + dp::a53 * ln.k3 +
+                                                      dp::a54 * ln.k4), nullptr)) != 0.0;
+        }
+      }
+      for (Lane& ln : lane) {
+        if (ln.stages_ok) {
+          ln.stages_ok = (ln.k6 = pace(ln, ln.s + ln.h,
+                                       ln.t + ln.h * (dp::a61 * ln.k1 + dp::a62 * ln.k2 + dp::a63 * ln.k3 +
+                                                      dp::a64 * ln.k4 + dp::a65 * ln.k5), nullptr)) != 0.0;
+        }
+      }
+      for (Lane& ln : lane) {
+        if (ln.stages_ok) {
+          ln.t_next = ln.t + ln.h * (dp::b1 * ln.k1 + dp::b3 * ln.k3 + dp::b4 * ln.k4 + dp::b5 * ln.k5 + dp::b6 * ln.k6);
+          ln.stages_ok = (ln.k7 = pace(ln, ln.last ? length : ln.s + ln.h, ln.t_next, &ln.next_anchor)) != 0.0;
+        }
+      }
+      for (Lane& ln : lane) {
+        if (!ln.active) continue;
+        if (ln.feasible && !ln.stages_ok) {
+          if (ln.h <= h_min) ln.feasible = false;
+          ln.h = std::max(0.25 * ln.h, h_min);
+        } else if (ln.feasible) {
+          const double error = std::abs(ln.h * (dp::e1 * ln.k1 + dp::e3 * ln.k3 + dp::e4 * ln.k4 + dp::e5 * ln.k5 +
+                                                dp::e6 * ln.k6 + dp::e7 * ln.k7));
+          const double allowed = tolerance * ln.h * std::max(ln.k1, ln.k7);
+          // At the smallest step the error estimate is taken as it is (a square-root
+          // kink at the crab limit never meets it), but time must still advance.
+          const bool accepted = (error <= allowed || ln.h <= h_min) && ln.t_next >= ln.t;
+          bool stopped = false;
+          if (!accepted) {
+            if (ln.h <= h_min) {
+              ln.feasible = false;  // the step cannot even keep time monotone: a near-stall singularity
+              stopped = true;
+            }
+          } else {
+            ln.s = ln.last ? length : ln.s + ln.h;
+            ln.t = ln.t_next;
+            ln.k1 = ln.k7;  // first same as last
+            if constexpr (jet) ln.anchor = ln.next_anchor;
+            ln.least = std::max(ln.least, (ln.t - t0) + (length - ln.s) * ln.least_pace);
+            if (t0 + ln.least > cutoff) {
+              // Too late to matter: the time only grows from here, at least this
+              // much. Compared as the search will see the arrival (departure +
+              // travel time), so a caller can tell exactly whether a result holds
+              // under a smaller cutoff.
+              ln.feasible = false;
+              stopped = true;
+            }
+          }
+          if (!stopped) {
+            double factor = error == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(allowed / error, 0.2), 0.2, 5.0);
+            if (!accepted) factor = std::min(factor, 0.5);
+            ln.h = std::clamp(ln.h * factor, h_min, h_max);
+          }
+        }
+        if (ln.feasible && ln.s < length) continue;
+        finish(ln);
+        if (!start(ln)) --running;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (source[i] == infeasible) {
+        out[first + i] = infeasible_time;
+      } else if (source[i] != integrate) {
+        out[first + i] = out[seen_profile[source[i]]];
+        counters.integration_steps += seen_steps[source[i]];
+      }
     }
   }
   counters.profile_evaluations += count;
