@@ -256,7 +256,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   constexpr std::size_t integrate = remembered;
   constexpr std::size_t infeasible = remembered + 1;
   std::size_t source[block];
-  constexpr std::size_t lanes = netcdf ? 2 : 4;
+  constexpr std::size_t lanes = 4;
   Lane lane[lanes];
   for (std::size_t first = 0; first < count; first += block) {
     const std::size_t n = std::min(block, count - first);
