@@ -251,11 +251,13 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
 
   // This round's tasks, with cut-offs from the search's current state; none
   // when the rounds are over or no pair is left.
+  std::vector<std::uint32_t> rivals;  // labels at a head that may dominate its pairs
   const auto round_tasks = [&](Expansion& e) {
     e.tasks.clear();
     e.task_candidate.clear();
     if (e.round >= K) return;
     const std::size_t k = e.order[e.round];
+    std::size_t filtered_head = e.degree;  // the head whose labels are in `rivals`
     for (std::size_t c = 0; c < e.count; ++c) {
       if (!e.alive[c]) continue;
       const std::size_t head = c / P;
@@ -266,12 +268,26 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       // dominates it if it arrives later than that label in this one.
       // Round 0 does not depend on the profile: once per head.
       if (e.round > 0 || c % P == 0) {
+        // The test against the lower bounds does not depend on the pair:
+        // once per head, it leaves the labels to test against each pair.
+        if (head != filtered_head) {
+          filtered_head = head;
+          rivals.clear();
+          for (const std::uint32_t l : at_node[v]) {
+            const double* b = &arrivals[static_cast<std::size_t>(l) * K];
+            bool below = true;
+            for (std::size_t j = 0; j < K && below; ++j) {
+              if (j != k && !e.flown[j]) below = b[j] <= e.earliest[head * K + j];
+            }
+            if (below) rivals.push_back(l);
+          }
+        }
         double by_labels = infeasible_time;
-        for (const std::uint32_t l : at_node[v]) {
+        for (const std::uint32_t l : rivals) {
           const double* b = &arrivals[static_cast<std::size_t>(l) * K];
           bool below = true;
           for (std::size_t j = 0; j < K && below; ++j) {
-            if (j != k) below = b[j] <= (e.flown[j] ? e.cand[c * K + j] : e.earliest[head * K + j]);
+            if (j != k && e.flown[j]) below = b[j] <= e.cand[c * K + j];
           }
           if (below) by_labels = std::min(by_labels, b[k]);
         }
