@@ -215,11 +215,16 @@ TEST(FieldMeanderingJet, PhasesNearAPointAreThePhasesThere) {
       EXPECT_NEAR(v.x, w.x, 100.0 * tolerance);
       EXPECT_NEAR(v.y, w.y, 100.0 * tolerance);
     }
-    // Far away, the phases are computed: the same bits.
+    // Far away in x or in t, the phases are computed: the same bits.
     const auto near = jet.phases(1.0, 2.0);
-    const auto far = jet.phases_near(near, 9.0, 2.0);
-    EXPECT_EQ(far.sin_xi, jet.phases(9.0, 2.0).sin_xi);
-    EXPECT_EQ(far.cos_phi, jet.phases(9.0, 2.0).cos_phi);
+    for (const auto& [x2, t2] : {std::pair{9.0, 2.0}, std::pair{1.0, 200.0}}) {
+      const auto far = jet.phases_near(near, x2, t2);
+      const auto exact = jet.phases(x2, t2);
+      EXPECT_EQ(far.sin_xi, exact.sin_xi);
+      EXPECT_EQ(far.cos_xi, exact.cos_xi);
+      EXPECT_EQ(far.sin_phi, exact.sin_phi);
+      EXPECT_EQ(far.cos_phi, exact.cos_phi);
+    }
   }
   EXPECT_GT(worst, 0.0);  // the polynomials did run (and differ in the last bits)
 }

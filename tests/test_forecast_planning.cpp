@@ -13,10 +13,10 @@
 #include <fstream>
 #include <limits>
 #include <memory>
-#include <optional>
-#include <sstream>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
@@ -675,13 +675,9 @@ TEST(LofotenForecast, RoutesStayInTheWaterAndOffTheBottom) {
   }
 }
 
-// The bottom margin holds all along a leg: dive_to <= (least water depth on the
-// leg) - bottom_margin. (Regression: the traverser once clipped the band at the
-// least depth of samples about 1 km apart, and the bilinear depth between two
-// samples can be lower than both; on this mission leg 4 kept 9.55 m of a 10 m
-// margin. It now clips at the shallowest corner of every cell it samples.)
 // The NetCDF kernel's lockstep integration (expect_lockstep_equals_alone) on
-// edges of the Lofoten grid: tabulated bands, bottom-clipped ones, land.
+// edges of the Lofoten grid: tabulated bands, bands the bottom clips or
+// forbids (only some profiles fly), land (none does).
 TEST(LofotenForecast, LockstepProfilesEqualOneAtATime) {
   const Scratch dir("lofoten-lockstep");
   const Planner planner(auvplan::read_mission(lofoten_mission(dir)));
@@ -692,6 +688,8 @@ TEST(LofotenForecast, LockstepProfilesEqualOneAtATime) {
   std::uniform_real_distribution<double> ux(m.region.x_min, m.region.x_max), uy(m.region.y_min, m.region.y_max),
       ua(0.0, 2.0 * std::numbers::pi), ut(0.0, 12.0 * 3600.0);
   auvplan::testing::LockstepCounts total;
+  int some_fly = 0;  // edges where only some profiles fly
+  int none_fly = 0;
   for (int i = 0; i < 60; ++i) {
     SCOPED_TRACE("edge " + std::to_string(i));
     const Vec2 a{ux(rng), uy(rng)};
@@ -700,11 +698,21 @@ TEST(LofotenForecast, LockstepProfilesEqualOneAtATime) {
     const auto counts = auvplan::testing::expect_lockstep_equals_alone(planner.traverser(), a, b, m.start_time + ut(rng));
     total.finite += counts.finite;
     total.cut += counts.cut;
+    const std::size_t n = planner.profiles().size();
+    some_fly += counts.finite > 0 && static_cast<std::size_t>(counts.finite) < n ? 1 : 0;
+    none_fly += counts.finite == 0 ? 1 : 0;
   }
   EXPECT_GT(total.finite, 100);
   EXPECT_GT(total.cut, 10);
+  EXPECT_GT(some_fly, 0);
+  EXPECT_GT(none_fly, 0);
 }
 
+// The bottom margin holds all along a leg: dive_to <= (least water depth on the
+// leg) - bottom_margin. (Regression: the traverser once clipped the band at the
+// least depth of samples about 1 km apart, and the bilinear depth between two
+// samples can be lower than both; on this mission leg 4 kept 9.55 m of a 10 m
+// margin. It now clips at the shallowest corner of every cell it samples.)
 TEST(LofotenForecast, BottomMarginHoldsAllAlongEachLeg) {
   const Scratch dir("lofoten_bottom");
   write_text(dir.file("lofoten.xml"), lofoten_xml(LofotenSpec{}));

@@ -761,20 +761,42 @@ TEST(EdgeTraverser, GenericKernelMatchesStaticKernel) {
 }
 
 // Lockstep integration (expect_lockstep_equals_alone) on every kernel: the
-// jet's, the uniform field's, the generic one's (forwarding and swirl).
+// jet's, the uniform and shear fields', the generic one's (forwarding and
+// swirl). Profiles get speeds through the water of their own (7 distinct), so
+// that a depth-independent field integrates several and copies the rest; and
+// with more profiles than a block (64) and distinct bands than the kernel
+// remembers (32), and with a step limit that stops some integrations.
 TEST(EdgeTraverser, LockstepProfilesEqualOneAtATime) {
   const std::uint64_t seed = auvplan::testing::test_seed();
   SCOPED_TRACE("seed " + std::to_string(seed));
   const auto jet = paper_jet();
-  const std::vector<std::shared_ptr<const CurrentField>> fields{
-      jet, uniform(0.2, -0.1, 0.3, 0.7), std::make_shared<ForwardingField>(jet), std::make_shared<SwirlField>()};
-  for (const auto& field : fields) {
-    SCOPED_TRACE(field->model_name());
-    // Speeds through the water of their own, so that even a depth-independent
-    // field integrates every profile (and the cut-off stops some).
-    std::vector<DiveProfile> profiles = paper_profiles();
-    for (std::size_t p = 0; p < profiles.size(); ++p) profiles[p].speed = 0.3 + 0.02 * static_cast<double>(p % 7);
-    const EdgeTraverser tr(field, profiles, default_settings());
+  std::vector<DiveProfile> seven_speeds = paper_profiles();
+  for (std::size_t p = 0; p < seven_speeds.size(); ++p) {
+    seven_speeds[p].speed = 0.3 + 0.02 * static_cast<double>(p % 7);
+  }
+  std::vector<DiveProfile> many;  // 80 profiles, 40 distinct speeds
+  for (int i = 0; i < 80; ++i) many.push_back({0.0, 200.0, 0.3 + 0.005 * (i % 40)});
+  TraverseSettings few_steps = default_settings();
+  few_steps.max_steps = 12;
+  struct Case {
+    std::string name;
+    std::shared_ptr<const CurrentField> field;
+    std::vector<DiveProfile> profiles;
+    TraverseSettings settings;
+  };
+  const std::vector<Case> cases{
+      {"jet", jet, seven_speeds, default_settings()},
+      {"uniform", uniform(0.2, -0.1, 0.3, 0.7), seven_speeds, default_settings()},
+      {"shear", std::make_shared<auvplan::field::LinearShearField>(auvplan::field::LinearShearParameters{0.08, 200.0}),
+       seven_speeds, default_settings()},
+      {"forwarding", std::make_shared<ForwardingField>(jet), seven_speeds, default_settings()},
+      {"swirl", std::make_shared<SwirlField>(), seven_speeds, default_settings()},
+      {"jet, 80 profiles", jet, many, default_settings()},
+      {"jet, at most 12 steps", jet, paper_profiles(), few_steps},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const EdgeTraverser tr(c.field, c.profiles, c.settings);
     std::mt19937_64 rng(seed + 7);
     std::uniform_real_distribution<double> ux(0.0, 10.0), uy(-4.0, 4.0), ua(0.0, 2.0 * kPi), ut(0.0, 10.0);
     auvplan::testing::LockstepCounts total;
@@ -788,7 +810,9 @@ TEST(EdgeTraverser, LockstepProfilesEqualOneAtATime) {
       total.cut += counts.cut;
     }
     EXPECT_GT(total.finite, 200);
-    EXPECT_GT(total.cut, 20);
+    if (c.settings.max_steps > 12) {
+      EXPECT_GT(total.cut, 20);
+    }
   }
 }
 

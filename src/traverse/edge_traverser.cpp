@@ -133,7 +133,8 @@ struct NoPhases {};
 // time stays near `tolerance` even where the pace changes fast (close to the
 // crab limit or to a stall). A stage that lands where the edge is infeasible
 // makes the step shrink; only when it persists at a tiny step is the edge
-// infeasible. `Field` is the concrete model, so band_mean binds statically.
+// infeasible. `Field` is the concrete model, so its band means bind
+// statically (the jet's through its phases, below).
 //
 // The stages of one integration form a chain of dependent evaluations (each
 // stage's time needs the previous paces), so one integration alone leaves
@@ -257,7 +258,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   constexpr std::size_t infeasible = remembered + 1;
   std::size_t source[block];
   constexpr std::size_t lanes = 4;
-  Lane lane[lanes];
+  Lane in_flight[lanes];
   for (std::size_t first = 0; first < count; first += block) {
     const std::size_t n = std::min(block, count - first);
     for (std::size_t i = 0; i < n; ++i) {
@@ -314,7 +315,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
         // that is bounded per component (|e.x| u_max + |e.y| v_max <= |c|_max),
         // and a deep band's components miss the wind.
         double band_bound = current_bound;
-        if constexpr (std::is_same_v<Field, field::MeanderingJetField>) {
+        if constexpr (jet) {
           const Vec2 c = field.component_bounds(box, ln.weight);
           band_bound = std::min(current_bound, std::abs(e.x) * c.x + std::abs(e.y) * c.y);
         }
@@ -342,9 +343,9 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       return false;
     };
     std::size_t running = 0;
-    for (Lane& ln : lane) running += start(ln) ? 1 : 0;
+    for (Lane& ln : in_flight) running += start(ln) ? 1 : 0;
     while (running > 0) {
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (!ln.active) continue;
         ln.stages_ok = false;
         if (ln.attempts >= static_cast<std::uint64_t>(settings.max_steps)) {
@@ -359,41 +360,41 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
       }
       // The stages, one at a time across the lanes; a lane whose stage lands
       // where the edge is infeasible skips the rest of its step.
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (ln.stages_ok) ln.stages_ok = (ln.k2 = pace(ln, ln.s + dp::c2 * ln.h, ln.t + ln.h * dp::a21 * ln.k1, nullptr)) != 0.0;
       }
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (ln.stages_ok) {
           ln.stages_ok = (ln.k3 = pace(ln, ln.s + dp::c3 * ln.h, ln.t + ln.h * (dp::a31 * ln.k1 + dp::a32 * ln.k2), nullptr)) != 0.0;
         }
       }
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (ln.stages_ok) {
           ln.stages_ok = (ln.k4 = pace(ln, ln.s + dp::c4 * ln.h,
                                        ln.t + ln.h * (dp::a41 * ln.k1 + dp::a42 * ln.k2 + dp::a43 * ln.k3), nullptr)) != 0.0;
         }
       }
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (ln.stages_ok) {
           ln.stages_ok = (ln.k5 = pace(ln, ln.s + dp::c5 * ln.h,
                                        ln.t + ln.h * (dp::a51 * ln.k1 + dp::a52 * ln.k2 + dp::a53 * ln.k3 +
                                                       dp::a54 * ln.k4), nullptr)) != 0.0;
         }
       }
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (ln.stages_ok) {
           ln.stages_ok = (ln.k6 = pace(ln, ln.s + ln.h,
                                        ln.t + ln.h * (dp::a61 * ln.k1 + dp::a62 * ln.k2 + dp::a63 * ln.k3 +
                                                       dp::a64 * ln.k4 + dp::a65 * ln.k5), nullptr)) != 0.0;
         }
       }
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (ln.stages_ok) {
           ln.t_next = ln.t + ln.h * (dp::b1 * ln.k1 + dp::b3 * ln.k3 + dp::b4 * ln.k4 + dp::b5 * ln.k5 + dp::b6 * ln.k6);
           ln.stages_ok = (ln.k7 = pace(ln, ln.last ? length : ln.s + ln.h, ln.t_next, &ln.next_anchor)) != 0.0;
         }
       }
-      for (Lane& ln : lane) {
+      for (Lane& ln : in_flight) {
         if (!ln.active) continue;
         if (ln.feasible && !ln.stages_ok) {
           if (ln.h <= h_min) ln.feasible = false;
