@@ -17,6 +17,9 @@ namespace {
 
 // Labels per node when evaluate chooses a route's profiles.
 constexpr std::size_t evaluate_label_cap = 64;
+// The incumbent's profiles chosen along its waypoints: a few labels per
+// waypoint suffice for a bound (an approximation is still a route).
+constexpr std::size_t incumbent_label_cap = 4;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -207,12 +210,21 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
           cannot[j] = 1;
           return;
         }
+        // Flown with its own profiles in every scenario; where that serves,
+        // its waypoints with profiles chosen for all scenarios at once (a
+        // graph route too) may serve better: the lower bound prunes more.
         const std::vector<Vec2> route = route_positions(own);
         std::vector<int> legs;
         for (const Leg& leg : own.legs) legs.push_back(leg.profile);
         std::vector<double> arrivals;
         for (std::size_t k = 0; k < K; ++k) arrivals.push_back(simulate_route(traverser(k), route, legs, depart).back());
         value[j] = objective_value(options.objective, weights_, arrivals);
+        if (!(value[j] < infeasible_time)) return;
+        const RobustSearchOutcome chosen = route_profiles(route, depart, nullptr, incumbent_label_cap);
+        if (chosen.status == SearchStatus::ok) {
+          value[j] = std::min(value[j], objective_value(options.objective, weights_,
+                                                        {chosen.times.data() + chosen.times.size() - K, K}));
+        }
       });
       for (std::size_t j = first; j < first + count && !stop; ++j) {
         if (cannot[j]) {
