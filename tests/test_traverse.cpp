@@ -79,6 +79,29 @@ TraverseSettings default_settings() { return settings(kPaperSpacing); }
 
 double relative_difference(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), std::abs(b)); }
 
+// Random straight edges of one length in the paper's region, with departure
+// times in [0, 10].
+struct RandomEdge {
+  Vec2 a;
+  Vec2 b;
+  double t0;
+};
+class RandomEdges {
+ public:
+  RandomEdges(std::uint64_t seed, double length) : rng_(seed), length_(length) {}
+  RandomEdge next() {
+    const Vec2 a{ux_(rng_), uy_(rng_)};
+    const double angle = ua_(rng_);
+    const Vec2 b{a.x + length_ * std::cos(angle), a.y + length_ * std::sin(angle)};
+    return {a, b, ut_(rng_)};
+  }
+
+ private:
+  std::mt19937_64 rng_;
+  double length_;
+  std::uniform_real_distribution<double> ux_{0.0, 10.0}, uy_{-4.0, 4.0}, ua_{0.0, 2.0 * kPi}, ut_{0.0, 10.0};
+};
+
 std::vector<double> all_times(const EdgeTraverser& tr, Vec2 a, Vec2 b, double t0, TraverseCounters& counters,
                               double cutoff = kInf) {
   std::vector<double> out(tr.profile_count());
@@ -732,16 +755,12 @@ TEST(EdgeTraverser, GenericKernelMatchesStaticKernel) {
     const auto field = on_jet ? paper_jet() : uniform(0.2, -0.1, 0.3, 0.7);
     const EdgeTraverser direct(field, profiles, default_settings());
     const EdgeTraverser generic(std::make_shared<ForwardingField>(field), profiles, default_settings());
-    std::mt19937_64 rng(seed + 1);
-    std::uniform_real_distribution<double> ux(0.0, 10.0), uy(-4.0, 4.0), ua(0.0, 2.0 * kPi), ut(0.0, 10.0);
+    RandomEdges edges(seed + 1, 0.8);
     TraverseCounters c1, c2;
     for (int i = 0; i < 50; ++i) {
-      const Vec2 a{ux(rng), uy(rng)};
-      const double angle = ua(rng);
-      const Vec2 b{a.x + 0.8 * std::cos(angle), a.y + 0.8 * std::sin(angle)};
-      const double t0 = ut(rng);
-      const auto t1 = all_times(direct, a, b, t0, c1);
-      const auto t2 = all_times(generic, a, b, t0, c2);
+      const RandomEdge edge = edges.next();
+      const auto t1 = all_times(direct, edge.a, edge.b, edge.t0, c1);
+      const auto t2 = all_times(generic, edge.a, edge.b, edge.t0, c2);
       for (std::size_t p = 0; p < t1.size(); ++p) {
         if (on_jet && (std::isfinite(t1[p]) || std::isfinite(t2[p]))) {
           EXPECT_NEAR(t1[p], t2[p], 1e-13 * t1[p]);
@@ -797,15 +816,12 @@ TEST(EdgeTraverser, LockstepProfilesEqualOneAtATime) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const EdgeTraverser tr(c.field, c.profiles, c.settings);
-    std::mt19937_64 rng(seed + 7);
-    std::uniform_real_distribution<double> ux(0.0, 10.0), uy(-4.0, 4.0), ua(0.0, 2.0 * kPi), ut(0.0, 10.0);
+    RandomEdges edges(seed + 7, 0.8);
     auvplan::testing::LockstepCounts total;
     for (int i = 0; i < 40; ++i) {
       SCOPED_TRACE("edge " + std::to_string(i));
-      const Vec2 a{ux(rng), uy(rng)};
-      const double angle = ua(rng);
-      const Vec2 b{a.x + 0.8 * std::cos(angle), a.y + 0.8 * std::sin(angle)};
-      const auto counts = auvplan::testing::expect_lockstep_equals_alone(tr, a, b, ut(rng));
+      const RandomEdge edge = edges.next();
+      const auto counts = auvplan::testing::expect_lockstep_equals_alone(tr, edge.a, edge.b, edge.t0);
       total.finite += counts.finite;
       total.cut += counts.cut;
     }
@@ -906,13 +922,9 @@ TEST(EdgeTraverser, BestIsTheLeastTimeOfAllProfiles) {
   const EdgeTraverser paper(field, paper_profiles(), default_settings());
   const std::uint64_t seed = auvplan::testing::test_seed();
   SCOPED_TRACE("seed " + std::to_string(seed));
-  std::mt19937_64 rng(seed + 3);
-  std::uniform_real_distribution<double> ux(0.0, 10.0), uy(-4.0, 4.0), ua(0.0, 2.0 * kPi), ut(0.0, 10.0);
+  RandomEdges edges(seed + 3, 0.9);
   for (int i = 0; i < 200; ++i) {
-    const Vec2 a{ux(rng), uy(rng)};
-    const double angle = ua(rng);
-    const Vec2 b{a.x + 0.9 * std::cos(angle), a.y + 0.9 * std::sin(angle)};
-    const double t0 = ut(rng);
+    const auto [a, b, t0] = edges.next();
     const auto times = all_times(paper, a, b, t0, counters);
     int expected = -1;
     double least = kInf;
