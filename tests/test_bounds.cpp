@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auvplan/bounds.hpp"
@@ -175,6 +176,24 @@ TEST(Bounds, NetcdfComponentRangesHold) {
 // The graph bound against real edge costs: every edge of the grid at a few
 // departures, on random jet, uniform, shear and netcdf missions, with the
 // profiles' bands as the planner uses them.
+// A random trial's current: uniform on every fourth trial from the third
+// (parameters from `uniform_parameters`), linear shear on every fourth from
+// the fourth, the meandering jet otherwise.
+template <class UniformParameters>
+void draw_trial_current(auvplan::Mission& m, int trial, std::mt19937_64& rng, UniformParameters&& uniform_parameters) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (trial % 4 == 2) {
+    m.current.model = "uniform";
+    m.current.parameters = uniform_parameters();
+  } else if (trial % 4 == 3) {
+    m.current.model = "linear_shear";
+    m.current.parameters = {{"shear", 0.2 * unit(rng) - 0.1}};
+  } else {
+    m.current.model = "meandering_jet";
+    m.current.parameters = {{"B0", 0.5 + unit(rng)}, {"W0", unit(rng)}, {"k", 0.3 + unit(rng)}};
+  }
+}
+
 void expect_admissible_and_consistent(const auvplan::Mission& m) {
   const auvplan::Planner planner(m);
   const auvplan::Grid& grid = planner.grid();
@@ -245,17 +264,10 @@ TEST(Bounds, GraphBoundIsAdmissibleAndConsistentOnRandomAnalyticMissions) {
     m.start_time = 10.0 * unit(rng);
     m.vehicle.speed = 0.3 + unit(rng);
     m.dive_profiles = auvplan::DiveProfileConfig{};
-    if (trial % 4 == 2) {
-      // A uniform current: an edge along it flies exactly at V + |c|, the bound's own speed.
-      m.current.model = "uniform";
-      m.current.parameters = {{"u", 0.3 * unit(rng)}, {"v", 0.0}};
-    } else if (trial % 4 == 3) {
-      m.current.model = "linear_shear";
-      m.current.parameters = {{"shear", 0.2 * unit(rng) - 0.1}};
-    } else {
-      m.current.model = "meandering_jet";
-      m.current.parameters = {{"B0", 0.5 + unit(rng)}, {"W0", unit(rng)}, {"k", 0.3 + unit(rng)}};
-    }
+    // A uniform current: an edge along it flies exactly at V + |c|, the bound's own speed.
+    draw_trial_current(m, trial, rng, [&]() -> std::vector<std::pair<std::string, double>> {
+      return {{"u", 0.3 * unit(rng)}, {"v", 0.0}};
+    });
     expect_admissible_and_consistent(m);
   }
 }
@@ -282,16 +294,9 @@ TEST(Bounds, AStarWithTheBoundAlongEdgesFindsTheSameRoute) {
     m.start_time = 10.0 * unit(rng);
     m.vehicle.speed = 0.4 + 0.6 * unit(rng);
     m.dive_profiles = auvplan::DiveProfileConfig{};
-    if (trial % 4 == 2) {
-      m.current.model = "uniform";
-      m.current.parameters = {{"u", 0.6 * unit(rng) - 0.3}, {"v", 0.2 * unit(rng) - 0.1}};
-    } else if (trial % 4 == 3) {
-      m.current.model = "linear_shear";
-      m.current.parameters = {{"shear", 0.2 * unit(rng) - 0.1}};
-    } else {
-      m.current.model = "meandering_jet";
-      m.current.parameters = {{"B0", 0.5 + unit(rng)}, {"W0", unit(rng)}, {"k", 0.3 + unit(rng)}};
-    }
+    draw_trial_current(m, trial, rng, [&]() -> std::vector<std::pair<std::string, double>> {
+      return {{"u", 0.6 * unit(rng) - 0.3}, {"v", 0.2 * unit(rng) - 0.1}};
+    });
     const auvplan::Planner planner(m);
     const auvplan::Grid& grid = planner.grid();
     const double reach = grid.config().spacing * grid.config().sectors;

@@ -257,6 +257,11 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   constexpr std::size_t integrate = remembered;
   constexpr std::size_t infeasible = remembered + 1;
   std::size_t source[block];
+  // Per profile of the block that is integrated: its band on this edge, its
+  // signature and where its step count is remembered (remembered: nowhere).
+  DiveProfile band_of[block];
+  BandSignature signature_of[block];
+  std::size_t slot_of[block];
   constexpr std::size_t lanes = 4;
   Lane in_flight[lanes];
   for (std::size_t first = 0; first < count; first += block) {
@@ -269,6 +274,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
         continue;
       }
       BandSignature signature = band_signature(field, band->climb_to, band->dive_to);
+      // Once per (edge, profile): the profile's own speed through the water, if it has one.
       signature.speed = profiles[p].speed > 0.0 ? profiles[p].speed : settings.vehicle_speed;
       source[i] = integrate;
       for (std::size_t q = 0; q < seen_count; ++q) {
@@ -277,10 +283,14 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
           break;
         }
       }
-      if (source[i] == integrate && seen_count < remembered) {
+      if (source[i] != integrate) continue;
+      band_of[i] = *band;
+      signature_of[i] = signature;
+      slot_of[i] = remembered;
+      if (seen_count < remembered) {
         seen[seen_count] = signature;
         seen_profile[seen_count] = p;
-        ++seen_count;
+        slot_of[i] = seen_count++;
       }
     }
     // Starts the next profile of the block that is integrated; false when none is left.
@@ -290,17 +300,12 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
         const std::size_t i = next++;
         if (source[i] != integrate) continue;
         const std::size_t p = first + i;
-        const DiveProfile band = *clip_to_bottom(profiles[p], environment, settings);
         ln.profile = p;
-        // Once per (edge, profile): the profile's own speed through the water, if it has one.
-        ln.V = profiles[p].speed > 0.0 ? profiles[p].speed : settings.vehicle_speed;
-        ln.top = band.climb_to;
-        ln.bottom = band.dive_to;
-        ln.weight = band_signature(field, ln.top, ln.bottom).first;
-        ln.seen_slot = remembered;
-        for (std::size_t q = 0; q < seen_count; ++q) {
-          if (seen_profile[q] == p) ln.seen_slot = q;
-        }
+        ln.V = signature_of[i].speed;
+        ln.top = band_of[i].climb_to;
+        ln.bottom = band_of[i].dive_to;
+        ln.weight = signature_of[i].first;
+        ln.seen_slot = slot_of[i];
         // A band not clipped by the bottom has its band means tabulated per column.
         ln.table = nullptr;
         if constexpr (netcdf) {
