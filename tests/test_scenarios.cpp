@@ -578,6 +578,18 @@ TEST(ScenarioPlanner, ALabelCapReportsBoundsThatHoldTheOptimum) {
     EXPECT_GE(capped.scenarios->value, exact.scenarios->value);
   }
   EXPECT_GT(capped.scenarios->labels_discarded, 0u);
+  // The incumbent plans the scenarios' own optima in turn until one can be
+  // flown in all: here all three (the first two cannot be flown in theta-0).
+  // No route on the grid arrives before a scenario's own optimum there, so
+  // the reported bound is no lower than theirs (15.65; the least discarded
+  // key alone was 7.26).
+  double latest_own = 0.0;
+  for (std::size_t k = 0; k < planner.scenario_count(); ++k) {
+    const PlanResult own = planner.scenario(k).plan();
+    ASSERT_EQ(own.status, SearchStatus::ok);
+    latest_own = std::max(latest_own, own.arrival_time);
+  }
+  EXPECT_GE(capped.scenarios->lower_bound, latest_own);
 }
 
 TEST(ScenarioPlanner, ExpectedObjectiveIsNoWorseThanTheWorstCaseRouteOnAverage) {

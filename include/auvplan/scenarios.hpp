@@ -232,6 +232,7 @@ class ScenarioPlanner {
   Mission mission_;
   std::vector<std::unique_ptr<Planner>> planners_;
   std::vector<double> weights_;
+  bool same_grids_ = true;  // every scenario's grid has the first's vertices
 };
 
 /// The mission as scenario k alone: <current> is that scenario's, no <scenarios>.

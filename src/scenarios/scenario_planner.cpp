@@ -41,6 +41,15 @@ class ChainGraph final : public SearchGraph {
   std::size_t nodes_;
 };
 
+// The same vertices at the same places: then a route on one grid is a route
+// on the other, and a scenario's own optimum bounds every route of the first.
+bool same_vertices(const Grid& a, const Grid& b) {
+  if (a.node_count() != b.node_count() || a.start() != b.start() || a.goal() != b.goal()) return false;
+  for (NodeId v = 0; v < a.node_count(); ++v) {
+    if (!(a.position(v) == b.position(v)) || a.is_blocked(v) != b.is_blocked(v)) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -80,6 +89,7 @@ ScenarioPlanner::ScenarioPlanner(Mission mission) : mission_(std::move(mission))
                        ": its depth range gives another dive-profile table than the first scenario's; "
                        "give the mission a <dive_profiles> element");
     }
+    same_grids_ = same_grids_ && same_vertices(planners_.back()->grid(), planners_.front()->grid());
   }
 }
 
@@ -187,6 +197,8 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   for (NodeId v = 0; v < grid.node_count(); ++v) positions[v] = grid.position(v);
   executor->begin_search(positions);
 
+  // Each scenario's own optimum on the graph, where the incumbent planned it.
+  std::vector<double> own_arrival;
   if (request.incumbent && K > 1) {
     // The scenarios' own optima in turn, until one can be flown in all. In
     // parallel, as many at once as there are workers (each plan serial), the
@@ -195,6 +207,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
     const std::size_t width = parallel ? static_cast<std::size_t>(std::max(1, executor->config().workers)) : 1;
     std::vector<double> value(K, infeasible_time);
     std::vector<char> cannot(K, 0);  // no own optimum: then no robust route exists either
+    own_arrival.assign(K, -infeasible_time);
     bool stop = false;
     for (std::size_t first = 0; first < K && !stop; first += width) {
       const std::size_t count = std::min(width, K - first);
@@ -210,6 +223,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
           cannot[j] = 1;
           return;
         }
+        own_arrival[j] = own.arrival_time;
         // Flown with its own profiles in every scenario; where that serves,
         // its waypoints with profiles chosen for all scenarios at once (a
         // graph route too) may serve better: the lower bound prunes more.
@@ -306,6 +320,19 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   }
   ScenarioSummary& summary = *result.scenarios;
   summary.lower_bound = found.lower_bound;
+  if (found.status == SearchStatus::ok && found.lower_bound < found.objective) {
+    // A graph route flown in scenario k arrives no earlier than k's own
+    // optimum on that graph (the plain search is exact over routes and any
+    // profile per leg), and no earlier than depart + h_k(start) in any case:
+    // a bound the capped search's own (the least discarded key) may be far below.
+    std::vector<double> earliest(K, depart);
+    for (std::size_t k = 0; k < K; ++k) {
+      if (!options.lower_bounds.empty()) earliest[k] += options.lower_bounds[grid.start() * K + k];
+      if (same_grids_ && !own_grid && k < own_arrival.size()) earliest[k] = std::max(earliest[k], own_arrival[k]);
+    }
+    summary.lower_bound = std::min(found.objective, std::max(found.lower_bound,
+                                                             objective_value(options.objective, weights_, earliest)));
+  }
   summary.label_cap = request.max_labels_per_node;
   summary.labels_discarded = found.stats.labels_discarded;
   summary.labels_created = found.stats.labels_created;
