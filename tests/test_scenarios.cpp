@@ -15,6 +15,7 @@
 #include <random>
 #include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -90,6 +91,16 @@ class TestCosts final : public ScenarioCostBatch {
       arrivals[i] = a > tasks[i].cutoff ? inf : a;  // the cut-off is honoured, as the traverser does
     }
   }
+  // Concurrent: for_each's jobs run on threads of their own, all at once
+  // (evaluate only reads), as the threads executor's may.
+  void set_concurrent(bool on) { concurrent_ = on; }
+  bool concurrent() const noexcept override { return concurrent_; }
+  void for_each(std::size_t count, const std::function<void(std::size_t)>& job) override {
+    if (!concurrent_) return ScenarioCostBatch::for_each(count, job);
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < count; ++i) threads.emplace_back(job, i);
+    for (std::thread& t : threads) t.join();
+  }
 
  private:
   struct Key {
@@ -99,6 +110,7 @@ class TestCosts final : public ScenarioCostBatch {
   };
   std::size_t K_, P_;
   std::map<Key, Wave> functions_;
+  bool concurrent_ = false;
 };
 
 struct RandomCase {
@@ -325,6 +337,14 @@ TEST(RobustSearch, SpeculationOnTheNextLabelsChangesOnlyTheBatches) {
           const RobustSearchOutcome o = robust_search(c.graph, 0, goal, depart, c.costs, options);
           expect_same_labels(o, one);
           if (o.stats.labels_expanded > 1) ++compared;
+          // The speculated labels flown each on its own thread: the same
+          // search, and the same batches and flights as round by round.
+          c.costs.set_concurrent(true);
+          const RobustSearchOutcome at_once = robust_search(c.graph, 0, goal, depart, c.costs, options);
+          c.costs.set_concurrent(false);
+          expect_same_labels(at_once, o);
+          EXPECT_EQ(at_once.stats.batches, o.stats.batches);
+          EXPECT_EQ(at_once.stats.evaluations, o.stats.evaluations);
         }
       }
     }

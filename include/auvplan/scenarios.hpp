@@ -52,6 +52,13 @@ class ScenarioCostBatch {
   /// tasks of one scenario.
   virtual void evaluate_mixed(std::span<const std::uint32_t> scenarios, std::span<const ScenarioEdgeTask> tasks,
                               std::span<double> arrivals);
+  /// Runs job(0) ... job(count - 1), independent of each other, on the
+  /// batch's workers (the default: in order); the first exception is rethrown.
+  virtual void for_each(std::size_t count, const std::function<void(std::size_t)>& job);
+  /// Whether for_each's jobs may call evaluate themselves, at once (each call
+  /// flown apart from the others'): then the search gives each speculated
+  /// label a job of its own. Thread-safety of evaluate alone is not implied.
+  [[nodiscard]] virtual bool concurrent() const noexcept { return false; }
 };
 
 struct RobustSearchOptions {
@@ -144,7 +151,7 @@ class ScenarioExecutor : public ScenarioCostBatch {
   [[nodiscard]] virtual const ExecutorConfig& config() const = 0;
   /// Runs job(0) ... job(count - 1), independent of each other, on the
   /// executor's workers (serial: in order); the first exception is rethrown.
-  virtual void for_each(std::size_t count, const std::function<void(std::size_t)>& job) = 0;
+  void for_each(std::size_t count, const std::function<void(std::size_t)>& job) override = 0;
 };
 
 /// Labels per batch of the robust search when the executor's lookahead is

@@ -45,6 +45,10 @@ bool no_later(const double* a, const double* b, std::size_t k) noexcept {
 
 }  // namespace
 
+void ScenarioCostBatch::for_each(std::size_t count, const std::function<void(std::size_t)>& job) {
+  for (std::size_t i = 0; i < count; ++i) job(i);
+}
+
 void ScenarioCostBatch::evaluate_mixed(std::span<const std::uint32_t> scenarios,
                                        std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) {
   for (std::size_t i = 0; i < tasks.size();) {
@@ -124,6 +128,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
   std::vector<double> arrivals;  // K per label
   std::vector<std::vector<std::uint32_t>> at_node(n);  // labels of each node not superseded (expanded or not)
   std::vector<char> labelled(n, 0);
+  std::vector<std::uint32_t> version(n, 0);  // bumped whenever at_node[v] changes
   std::vector<QueueEntry> heap;
   RobustSearchOutcome outcome;
   RobustSearchStats& stats = outcome.stats;
@@ -152,6 +157,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       if (worst_at == mine.size()) return;
       labels[mine[worst_at]].dead = true;
       mine.erase(mine.begin() + static_cast<std::ptrdiff_t>(worst_at));
+      ++version[v];
     }
     const auto id = static_cast<std::uint32_t>(labels.size());
     labels.push_back({v, pred, profile, key, false, false});
@@ -159,6 +165,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     if (!labelled[v]) ++stats.nodes_labelled;
     labelled[v] = 1;
     mine.push_back(id);
+    ++version[v];
     stats.max_labels_per_node = std::max<std::uint64_t>(stats.max_labels_per_node, mine.size());
     ++stats.labels_created;
     heap.push_back({key, v, id});
@@ -187,6 +194,10 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     std::size_t round = 0;
     std::vector<ScenarioEdgeTask> tasks;         // this round's
     std::vector<std::uint32_t> task_candidate;   // per task
+    std::vector<double> results;                 // per task, when flown alone
+    std::vector<std::uint32_t> rivals;           // labels at a head that may dominate its pairs
+    std::vector<std::size_t> known, open;        // the other scenarios, flown and not yet
+    std::uint64_t batches = 0, evaluations = 0;  // flown alone
   };
 
   // Sets up the expansion of `label` against the search's current state.
@@ -251,13 +262,20 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
 
   // This round's tasks, with cut-offs from the search's current state; none
   // when the rounds are over or no pair is left.
-  std::vector<std::uint32_t> rivals;  // labels at a head that may dominate its pairs
   const auto round_tasks = [&](Expansion& e) {
     e.tasks.clear();
     e.task_candidate.clear();
     if (e.round >= K) return;
     const std::size_t k = e.order[e.round];
     std::size_t filtered_head = e.degree;  // the head whose labels are in `rivals`
+    std::vector<std::uint32_t>& rivals = e.rivals;
+    std::vector<std::size_t>& known = e.known;
+    std::vector<std::size_t>& open = e.open;
+    known.clear();
+    open.clear();
+    for (std::size_t j = 0; j < K; ++j) {
+      if (j != k) (e.flown[j] ? known : open).push_back(j);
+    }
     for (std::size_t c = 0; c < e.count; ++c) {
       if (!e.alive[c]) continue;
       const std::size_t head = c / P;
@@ -275,20 +293,18 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
           rivals.clear();
           for (const std::uint32_t l : at_node[v]) {
             const double* b = &arrivals[static_cast<std::size_t>(l) * K];
+            const double* ea = &e.earliest[head * K];
             bool below = true;
-            for (std::size_t j = 0; j < K && below; ++j) {
-              if (j != k && !e.flown[j]) below = b[j] <= e.earliest[head * K + j];
-            }
+            for (std::size_t i = 0; i < open.size() && below; ++i) below = b[open[i]] <= ea[open[i]];
             if (below) rivals.push_back(l);
           }
         }
         double by_labels = infeasible_time;
         for (const std::uint32_t l : rivals) {
           const double* b = &arrivals[static_cast<std::size_t>(l) * K];
+          const double* a = &e.cand[c * K];
           bool below = true;
-          for (std::size_t j = 0; j < K && below; ++j) {
-            if (j != k && e.flown[j]) below = b[j] <= e.cand[c * K + j];
-          }
+          for (std::size_t i = 0; i < known.size() && below; ++i) below = b[known[i]] <= a[known[i]];
           if (below) by_labels = std::min(by_labels, b[k]);
         }
         if (e.round == 0) e.head_cutoff[head] = by_labels;
@@ -327,6 +343,12 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
   struct Speculated {
     std::vector<double> value;   // [c * K + k]
     std::vector<double> cutoff;  // the cut-off it was flown under; -infinity: not flown
+    // The expansion as speculated, and what it depended on: where neither
+    // `best` nor a head's labels changed since, expanding it would repeat it
+    // exactly (the same tasks, cut-offs and arrivals), so it is taken as is.
+    Expansion state;
+    double best_then = 0.0;
+    std::vector<std::uint32_t> head_versions;
   };
   const std::size_t lookahead = std::max<std::size_t>(1, options.lookahead);
   std::vector<Speculated> slots;
@@ -351,7 +373,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     // The labels next in the queue: the popped one and up to lookahead - 1
     // more that would be expanded (looking at no more than 4 * lookahead).
     std::size_t members = 0;
-    begin_expansion(group[members++], first);
+    group[members++].label = first;
     peek.clear();
     if (!heap.empty()) peek.push_back(0);
     for (std::size_t looked = 0; !peek.empty() && members < lookahead && looked < 4 * lookahead; ++looked) {
@@ -366,7 +388,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       }
       const QueueEntry& q = heap[at];
       if (q.node == goal || q.key > best || labels[q.label].dead || slot_index(q.label) >= 0) continue;
-      begin_expansion(group[members++], q.label);
+      group[members++].label = q.label;
     }
     for (std::size_t i = 0; i < members; ++i) {
       const std::uint32_t label = group[i].label;
@@ -379,12 +401,53 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         s = free_slots.back();
         free_slots.pop_back();
       }
-      slots[s].value.assign(group[i].count * K, infeasible_time);
-      slots[s].cutoff.assign(group[i].count * K, -infeasible_time);
       slot_of[label] = static_cast<std::int32_t>(s);
     }
+    const auto prepare = [&](std::size_t i) {
+      Expansion& e = group[i];
+      begin_expansion(e, e.label);
+      Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
+      s.value.assign(e.count * K, infeasible_time);
+      s.cutoff.assign(e.count * K, -infeasible_time);
+    };
+    const bool at_once = costs.concurrent() && members > 1;
+    if (at_once) {
+      // Each member on its own, all at once: a member reads the search's
+      // state (unchanged until the expansions) and writes only itself and
+      // its slot, so this is the round-by-round loop below, member by member.
+      costs.for_each(members, [&](std::size_t i) {
+        prepare(i);
+        Expansion& e = group[i];
+        Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
+        e.batches = e.evaluations = 0;
+        for (std::size_t round = 0; round < K; ++round) {
+          round_tasks(e);
+          if (e.tasks.empty()) break;
+          const std::size_t k = e.order[round];
+          e.results.resize(e.tasks.size());
+          costs.evaluate(k, e.tasks, e.results);
+          ++e.batches;
+          e.evaluations += e.tasks.size();
+          for (std::size_t t = 0; t < e.tasks.size(); ++t) {
+            const std::size_t c = e.task_candidate[t];
+            s.value[c * K + k] = e.results[t];
+            s.cutoff[c * K + k] = e.tasks[t].cutoff;
+          }
+          apply_round(e, e.results.data());
+        }
+      });
+      // As counted round by round: a round's batch holds every member still flying.
+      std::uint64_t rounds = 0;
+      for (std::size_t i = 0; i < members; ++i) {
+        rounds = std::max(rounds, group[i].batches);
+        stats.evaluations += group[i].evaluations;
+      }
+      stats.batches += rounds;
+    } else {
+      for (std::size_t i = 0; i < members; ++i) prepare(i);
+    }
     // Round by round, every member's tasks in one batch.
-    for (std::size_t round = 0; round < K; ++round) {
+    for (std::size_t round = 0; round < K && !at_once; ++round) {
       batch.clear();
       batch_scenario.clear();
       for (std::size_t i = 0; i < members; ++i) {
@@ -412,6 +475,23 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         at += e.tasks.size();
       }
     }
+    for (std::size_t i = 0; i < members; ++i) {
+      Speculated& s = slots[static_cast<std::size_t>(slot_of[group[i].label])];
+      std::swap(s.state, group[i]);
+      s.best_then = best;
+      s.head_versions.clear();
+      for (std::size_t h_at = 0; h_at < s.state.degree; ++h_at) s.head_versions.push_back(version[s.state.heads[h_at]]);
+    }
+  };
+  // The speculated expansion of a label, if nothing it depended on changed.
+  const auto unchanged = [&](std::int32_t slot) {
+    if (slot < 0) return false;
+    const Speculated& s = slots[static_cast<std::size_t>(slot)];
+    if (s.best_then != best) return false;
+    for (std::size_t i = 0; i < s.state.degree; ++i) {
+      if (version[s.state.heads[i]] != s.head_versions[i]) return false;
+    }
+    return true;
   };
 
   Expansion ex;
@@ -440,8 +520,13 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     }
     if (lookahead > 1 && slot_index(top.label) < 0) speculate(top.label);
     const std::int32_t slot = slot_index(top.label);
-    begin_expansion(ex, top.label);
-    for (std::size_t round = 0; round < K; ++round) {
+    const bool speculated_as_is = unchanged(slot);
+    if (speculated_as_is) {
+      std::swap(ex, slots[static_cast<std::size_t>(slot)].state);
+    } else {
+      begin_expansion(ex, top.label);
+    }
+    for (std::size_t round = 0; round < K && !speculated_as_is; ++round) {
       round_tasks(ex);
       if (ex.tasks.empty()) break;
       const std::size_t k = ex.order[round];
@@ -501,6 +586,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         if (!no_later(a, &arrivals[static_cast<std::size_t>(l) * K], K)) return false;
         labels[l].dead = true;
         ++stats.labels_superseded;
+        ++version[v];  // (the new label may yet be discarded by the cap)
         return true;
       });
       add_label(v, top.label, static_cast<int>(c % P), a);

@@ -30,29 +30,32 @@ class LocalScenarioExecutor : public ScenarioExecutor {
   void begin_search(std::span<const Vec2> positions) override { positions_.assign(positions.begin(), positions.end()); }
   const ExecutorConfig& config() const override { return config_; }
 
+  // The runs are the call's own (concurrent executors are called from several
+  // threads at once).
   void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
     if (scenario >= traversers_.size()) throw Error(ErrorCode::internal, "scenario executor: no such scenario");
-    runs_.clear();
-    for (std::size_t i = 0; i < tasks.size(); ++i) add(tasks, i, scenario);
-    run_all(tasks, arrivals);
+    std::vector<Run> runs;
+    for (std::size_t i = 0; i < tasks.size(); ++i) add(runs, tasks, i, scenario);
+    run_all(runs, tasks, arrivals);
   }
   void evaluate_mixed(std::span<const std::uint32_t> scenarios, std::span<const ScenarioEdgeTask> tasks,
                       std::span<double> arrivals) override {
-    runs_.clear();
+    std::vector<Run> runs;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       if (scenarios[i] >= traversers_.size()) throw Error(ErrorCode::internal, "scenario executor: no such scenario");
-      add(tasks, i, scenarios[i]);
+      add(runs, tasks, i, scenarios[i]);
     }
-    run_all(tasks, arrivals);
+    run_all(runs, tasks, arrivals);
   }
 
  protected:
   // Task i joins the last run if it continues it (same edge, departure,
   // cut-off and scenario, the next profile).
-  void add(std::span<const ScenarioEdgeTask> tasks, std::size_t i, std::size_t scenario) {
+  static void add(std::vector<Run>& runs, std::span<const ScenarioEdgeTask> tasks, std::size_t i,
+                  std::size_t scenario) {
     const ScenarioEdgeTask& t = tasks[i];
-    if (!runs_.empty()) {
-      Run& last = runs_.back();
+    if (!runs.empty()) {
+      Run& last = runs.back();
       const ScenarioEdgeTask& p = tasks[last.first + last.count - 1];
       if (last.scenario == scenario && p.from == t.from && p.to == t.to && p.depart == t.depart &&
           p.cutoff == t.cutoff && p.profile + 1 == t.profile) {
@@ -60,7 +63,7 @@ class LocalScenarioExecutor : public ScenarioExecutor {
         return;
       }
     }
-    runs_.push_back({i, 1, scenario});
+    runs.push_back({i, 1, scenario});
   }
   void fly(const Run& run, std::span<const ScenarioEdgeTask> tasks,
            std::span<double> arrivals, TraverseCounters& counters) const {
@@ -73,12 +76,12 @@ class LocalScenarioExecutor : public ScenarioExecutor {
     traverser.travel_times(positions_[t.from], positions_[t.to], t.depart, t.profile, out, counters, t.cutoff);
     for (double& a : out) a = t.depart + a;  // as the plain search: departure + travel time
   }
-  virtual void run_all(std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) = 0;
+  virtual void run_all(std::span<const Run> runs, std::span<const ScenarioEdgeTask> tasks,
+                       std::span<double> arrivals) = 0;
 
   std::vector<const EdgeTraverser*> traversers_;
   ExecutorConfig config_;
   std::vector<Vec2> positions_;
-  std::vector<Run> runs_;
 };
 
 class SerialScenarioExecutor final : public LocalScenarioExecutor {
@@ -90,8 +93,9 @@ class SerialScenarioExecutor final : public LocalScenarioExecutor {
   }
 
  private:
-  void run_all(std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
-    for (const Run& run : runs_) fly(run, tasks, arrivals, counters_);
+  void run_all(std::span<const Run> runs, std::span<const ScenarioEdgeTask> tasks,
+               std::span<double> arrivals) override {
+    for (const Run& run : runs) fly(run, tasks, arrivals, counters_);
   }
   TraverseCounters counters_;
 };
@@ -105,28 +109,41 @@ class ThreadScenarioExecutor final : public LocalScenarioExecutor {
     for (const TraverseCounters& c : per_thread_) total += c;
     return total;
   }
+  // A job may call evaluate: its runs then go to the same workers (TBB's
+  // nesting), so a worker done with its own job helps with another's flights.
+  bool concurrent() const noexcept override { return true; }
   void for_each(std::size_t count, const std::function<void(std::size_t)>& job) override {
-    arena_.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, count, 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) job(i);
-          },
-          tbb::simple_partitioner());
-    });
-  }
-
- private:
-  void run_all(std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
     AUVPLAN_TSAN_BEGIN_ROUND();
     try {
       arena_.execute([&] {
         tbb::parallel_for(
-            tbb::blocked_range<std::size_t>(0, runs_.size(), 1),
+            tbb::blocked_range<std::size_t>(0, count, 1),
+            [&](const tbb::blocked_range<std::size_t>& range) {
+              AUVPLAN_TSAN_BEGIN_TASK();
+              for (std::size_t i = range.begin(); i != range.end(); ++i) job(i);
+              AUVPLAN_TSAN_END_TASK();
+            },
+            tbb::simple_partitioner());
+      });
+    } catch (...) {
+      AUVPLAN_TSAN_END_ROUND();
+      throw;
+    }
+    AUVPLAN_TSAN_END_ROUND();
+  }
+
+ private:
+  void run_all(std::span<const Run> runs, std::span<const ScenarioEdgeTask> tasks,
+               std::span<double> arrivals) override {
+    AUVPLAN_TSAN_BEGIN_ROUND();
+    try {
+      arena_.execute([&] {
+        tbb::parallel_for(
+            tbb::blocked_range<std::size_t>(0, runs.size(), 1),
             [&](const tbb::blocked_range<std::size_t>& range) {
               AUVPLAN_TSAN_BEGIN_TASK();
               TraverseCounters& counters = per_thread_.local();
-              for (std::size_t i = range.begin(); i != range.end(); ++i) fly(runs_[i], tasks, arrivals, counters);
+              for (std::size_t i = range.begin(); i != range.end(); ++i) fly(runs[i], tasks, arrivals, counters);
               AUVPLAN_TSAN_END_TASK();
             },
             tbb::simple_partitioner());
