@@ -88,9 +88,12 @@ class TestCosts final : public ScenarioCostBatch {
   void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) override {
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       const double a = arrive(tasks[i].from, tasks[i].to, tasks[i].profile, scenario, tasks[i].depart);
-      arrivals[i] = a > tasks[i].cutoff ? inf : a;  // the cut-off is honoured, as the traverser does
+      // The cut-off is honoured, as the traverser does: infeasible, or (bounds)
+      // the arrival itself, a lower bound past the cut-off.
+      arrivals[i] = a > tasks[i].cutoff && !bounds_ ? inf : a;
     }
   }
+  void set_bound_cut_offs(bool on) { bounds_ = on; }
   // Concurrent: for_each's jobs run on threads of their own, all at once
   // (evaluate only reads), as the threads executor's may.
   void set_concurrent(bool on) { concurrent_ = on; }
@@ -111,6 +114,7 @@ class TestCosts final : public ScenarioCostBatch {
   std::size_t K_, P_;
   std::map<Key, Wave> functions_;
   bool concurrent_ = false;
+  bool bounds_ = false;
 };
 
 struct RandomCase {
@@ -155,6 +159,7 @@ RandomCase make_case(std::mt19937_64& rng) {
     total += c.weights.back();
   }
   for (double& w : c.weights) w /= total;
+  c.costs.set_bound_cut_offs(unit(rng) < 0.5);
   // Exact shortest lower-bound distances to the goal (n - 1): consistent.
   c.bounds.assign(c.n * c.K, inf);
   for (std::size_t k = 0; k < c.K; ++k) {
@@ -247,6 +252,7 @@ TEST(RobustSearch, EqualsBruteForceOverAllSimplePathsForBothObjectives) {
         options.objective = objective;
         options.weights = c.weights;
         options.profiles = c.P;
+        options.memory_after = 1 + static_cast<std::uint32_t>(trial % 2);  // graphs this small: remember early
         if (bounded) options.lower_bounds = c.bounds;
         const RobustSearchOutcome o =
             robust_search(c.graph, 0, static_cast<NodeId>(c.n - 1), depart, c.costs, options);
@@ -352,16 +358,16 @@ TEST(RobustSearch, SpeculationOnTheNextLabelsChangesOnlyTheBatches) {
   EXPECT_GT(compared, 300);  // most cases expand more than the start
 }
 
-// Edge lower bounds skip hopeless flights and tighten cut-offs, never change
-// the labels or the route: with and without them, with and without a cap and
-// speculation, everything but the flights is the same, and the flights are
-// no more.
-TEST(RobustSearch, EdgeLowerBoundsChangeOnlyTheFlights) {
+// Calls check(case, options) on 150 random cases, for both objectives, caps
+// 0 and 2 and lookaheads 1 and 3, with the A* bounds and no flight memory
+// (the check sets what it compares); returns how many of the searches
+// without the change expand more than the start.
+template <class Check>
+int for_random_searches(std::uint64_t stream, Check check) {
   const std::uint64_t seed = test_seed();
   SCOPED_TRACE("AUVPLAN_TEST_SEED=" + std::to_string(seed));
-  std::mt19937_64 rng(seed + 2);
+  std::mt19937_64 rng(seed + stream);
   int compared = 0;
-  int fewer = 0;
   for (int trial = 0; trial < 150; ++trial) {
     RandomCase c = make_case(rng);
     std::vector<double> depart(c.K);
@@ -378,24 +384,61 @@ TEST(RobustSearch, EdgeLowerBoundsChangeOnlyTheFlights) {
           options.lower_bounds = c.bounds;
           options.max_labels_per_node = cap;
           options.lookahead = lookahead;
-          const NodeId goal = static_cast<NodeId>(c.n - 1);
-          const RobustSearchOutcome without = robust_search(c.graph, 0, goal, depart, c.costs, options);
-          options.edge_lower_bounds = c.edge_bounds;
-          const RobustSearchOutcome with = robust_search(c.graph, 0, goal, depart, c.costs, options);
-          expect_same_labels(with, without);
-          if (lookahead == 1) {
-            // Round by round the pairs left are a subset (cut-offs no larger); a
-            // speculation's re-flights under a cap are not ordered so.
-            EXPECT_LE(with.stats.evaluations, without.stats.evaluations);
-            if (with.stats.evaluations < without.stats.evaluations) ++fewer;
-          }
-          if (without.stats.labels_expanded > 1) ++compared;
+          options.memory_after = 0;  // (what it remembers depends on what was flown)
+          const auto search = [&](const RobustSearchOptions& o) {
+            return robust_search(c.graph, 0, static_cast<NodeId>(c.n - 1), depart, c.costs, o);
+          };
+          if (check(c, options, search)) ++compared;
         }
       }
     }
   }
+  return compared;
+}
+
+// Edge lower bounds skip hopeless flights and tighten cut-offs, never change
+// the labels or the route: with and without them, with and without a cap and
+// speculation, everything but the flights is the same, and the flights are
+// no more.
+TEST(RobustSearch, EdgeLowerBoundsChangeOnlyTheFlights) {
+  int fewer = 0;
+  const int compared = for_random_searches(2, [&](const RandomCase& c, RobustSearchOptions options, auto search) {
+    const RobustSearchOutcome without = search(options);
+    options.edge_lower_bounds = c.edge_bounds;
+    const RobustSearchOutcome with = search(options);
+    expect_same_labels(with, without);
+    if (options.lookahead == 1) {
+      // Round by round the pairs left are a subset (cut-offs no larger); a
+      // speculation's re-flights under a cap are not ordered so.
+      EXPECT_LE(with.stats.evaluations, without.stats.evaluations);
+      if (with.stats.evaluations < without.stats.evaluations) ++fewer;
+    }
+    return without.stats.labels_expanded > 1;
+  });
   EXPECT_GT(compared, 300);
   EXPECT_GT(fewer, 0);  // they do skip flights
+}
+
+// The flight memory skips pairs that FIFO shows late, never changes the
+// labels or the route: with and without it, with and without a cap, bounds
+// from the flights cut off and speculation, everything but the flights is the
+// same, and round by round the flights it skips are exactly the ones saved.
+TEST(RobustSearch, FlightMemoryChangesOnlyTheFlights) {
+  std::uint64_t remembered = 0;
+  const int compared = for_random_searches(3, [&](const RandomCase&, RobustSearchOptions options, auto search) {
+    const RobustSearchOutcome without = search(options);
+    EXPECT_EQ(without.stats.remembered, 0u);
+    options.memory_after = 1;
+    const RobustSearchOutcome with = search(options);
+    expect_same_labels(with, without);
+    if (options.lookahead == 1) {
+      EXPECT_EQ(with.stats.evaluations + with.stats.remembered, without.stats.evaluations);
+    }
+    remembered += with.stats.remembered;
+    return without.stats.labels_expanded > 1;
+  });
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(remembered, 100u);  // it does skip flights
 }
 
 // ---------------------------------------------------------------------------

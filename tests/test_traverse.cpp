@@ -114,10 +114,11 @@ struct Timed {
   double time;
   std::uint64_t steps;
 };
-Timed timed(const EdgeTraverser& tr, Vec2 a, Vec2 b, double t0, std::size_t profile, double cutoff = kInf) {
+Timed timed(const EdgeTraverser& tr, Vec2 a, Vec2 b, double t0, std::size_t profile, double cutoff = kInf,
+            bool bound_cut_offs = false) {
   TraverseCounters counters;
   double out = kInf;
-  tr.travel_times(a, b, t0, profile, {&out, 1}, counters, cutoff);
+  tr.travel_times(a, b, t0, profile, {&out, 1}, counters, cutoff, bound_cut_offs);
   return {out, counters.integration_steps};
 }
 
@@ -672,6 +673,53 @@ TEST(EdgeTraverser, CutoffStopsAtTheStepThatPassesIt) {
     EXPECT_EQ(r.time, kInf) << "cutoff " << c.cutoff;
     EXPECT_EQ(r.steps, c.steps) << "cutoff " << c.cutoff;
   }
+  // Asked for bounds, a stopped integration reports the least arrival that
+  // stopped it: 5.94 before any step, then 5.96, 5.98 (the same steps).
+  const struct {
+    double cutoff;
+    double bound;
+  } bounds[] = {{5.99, 6.0}, {5.97, 5.98}, {5.95, 5.96}, {5.9, 5.94}, {-1.0, 5.94}};
+  for (const auto& c : bounds) {
+    const Timed r = timed(tr, a, b, 0.0, 0, c.cutoff, true);
+    EXPECT_NEAR(r.time, c.bound, 1e-12) << "cutoff " << c.cutoff;
+    EXPECT_GT(r.time, c.cutoff);
+    EXPECT_EQ(r.steps, timed(tr, a, b, 0.0, 0, c.cutoff).steps) << "cutoff " << c.cutoff;
+  }
+  EXPECT_EQ(timed(tr, a, b, 0.0, 0, full.time, true).time, full.time);  // in time: the time itself
+}
+
+// A cut-off's bound is what the robust search remembers of a flight (its
+// flight memory): no later departure on that edge with that profile arrives
+// before it (FIFO), within the search's margin of 1e-6 of the travel time.
+// Infeasible profiles stay infeasible without a cut-off.
+TEST(EdgeTraverser, CutOffBoundsHoldForLaterDepartures) {
+  const EdgeTraverser tr(paper_jet(), paper_profiles(), default_settings());
+  const std::uint64_t seed = auvplan::testing::test_seed();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  RandomEdges edges(seed + 11, 1.1);
+  std::mt19937_64 rng(seed + 12);
+  std::uniform_real_distribution<double> later(0.0, 1.5), fraction(0.3, 0.99);
+  int bounded = 0;
+  for (int edge = 0; edge < 30; ++edge) {
+    const RandomEdge e = edges.next();
+    for (std::size_t p = 0; p < tr.profile_count(); p += 3) {
+      const Timed full = timed(tr, e.a, e.b, e.t0, p, kInf, true);
+      if (!std::isfinite(full.time)) continue;
+      const double cutoff = e.t0 + fraction(rng) * full.time;
+      const Timed cut = timed(tr, e.a, e.b, e.t0, p, cutoff, true);
+      ASSERT_TRUE(std::isfinite(cut.time));
+      EXPECT_GT(e.t0 + cut.time, cutoff);
+      EXPECT_LE(cut.time, full.time);
+      for (int i = 0; i < 4; ++i) {
+        const double t1 = e.t0 + later(rng);
+        const Timed next = timed(tr, e.a, e.b, t1, p);
+        if (!std::isfinite(next.time)) continue;
+        ++bounded;
+        EXPECT_GE(t1 + next.time, e.t0 + cut.time * (1.0 - 1e-6)) << "edge " << edge << " profile " << p;
+      }
+    }
+  }
+  EXPECT_GT(bounded, 300);
 }
 
 // On the jet: a cut-off just above a profile's arrival changes nothing (time and

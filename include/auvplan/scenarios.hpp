@@ -43,9 +43,11 @@ class ScenarioCostBatch {
  public:
   virtual ~ScenarioCostBatch() = default;
   /// arrivals[i]: tasks[i].depart + its travel time in scenario `scenario`
-  /// with its profile; infeasible_time when it cannot be flown or would
-  /// arrive after its cut-off. Deterministic: the same tasks give bit-identical
-  /// arrivals however the work is spread.
+  /// with its profile; infeasible_time when it cannot be flown. One that
+  /// would arrive after its cut-off gets infeasible_time or a lower bound on
+  /// its arrival past the cut-off (EdgeTraverser::travel_times' bound_cut_offs;
+  /// the search remembers it for later departures). Deterministic: the same
+  /// tasks give bit-identical arrivals however the work is spread.
   virtual void evaluate(std::size_t scenario, std::span<const ScenarioEdgeTask> tasks, std::span<double> arrivals) = 0;
   /// Tasks of several scenarios in one batch (tasks[i] in scenarios[i]): the
   /// same arrivals as evaluate. The default calls evaluate once per run of
@@ -89,6 +91,15 @@ struct RobustSearchOptions {
   /// evaluations are those of lookahead 1; speculative work on labels that
   /// are never expanded, or flown again under a later cut-off, is extra.
   std::size_t lookahead = 1;
+  /// Flight memory: what each (edge, profile, scenario) flight proved (its
+  /// arrival, or the bound of one cut off) is remembered, and a pair whose
+  /// departure on that edge is no earlier, so by FIFO cannot arrive by its
+  /// cut-off, is not flown. A node's flights are remembered from its
+  /// memory_after-th expansion on (1: from the first; 0: never): the
+  /// bookkeeping pays only where a node is expanded many times. It changes
+  /// the flights, never the labels or the route (where the flights are FIFO
+  /// to within 1e-6 of their travel time).
+  std::uint32_t memory_after = 8;
   /// Called every 64 labels expanded (on_progress: labels expanded, graph
   /// nodes) on the search's thread; an exception it throws (Cancelled) stops
   /// the search. Null: none.
@@ -104,6 +115,7 @@ struct RobustSearchStats {
   std::uint64_t dominated = 0;         // candidates dominated by a label of their node
   std::uint64_t batches = 0;           // batches handed to the ScenarioCostBatch
   std::uint64_t evaluations = 0;       // (edge, profile, scenario) triples asked for
+  std::uint64_t remembered = 0;        // triples not asked for: a flight memory showed them late
   std::uint64_t nodes_labelled = 0;    // nodes that got at least one label
   std::uint64_t max_labels_per_node = 0;  // most labels a node held at once (expanded ones included)
   std::uint64_t labels_discarded = 0;     // labels dropped by the cap (approximation only)

@@ -83,8 +83,11 @@ class EdgeTraverser {
   /// departing at t0. Infeasible profiles get infeasible_time, and so do those
   /// whose arrival would be later than `cutoff` (an absolute time): their
   /// integration stops there. Times that are returned do not depend on the cutoff.
+  /// With `bound_cut_offs`, a profile stopped by the cut-off gets instead a
+  /// lower bound on its travel time (finite, and t0 plus it is past the
+  /// cut-off): what the integration had proved when it stopped.
   void travel_times(Vec2 a, Vec2 b, double t0, std::size_t first, std::span<double> out,
-                    TraverseCounters& counters, double cutoff = infeasible_time) const;
+                    TraverseCounters& counters, double cutoff = infeasible_time, bool bound_cut_offs = false) const;
 
   /// Travel time of one profile (infeasible_time when infeasible).
   [[nodiscard]] double travel_time(Vec2 a, Vec2 b, double t0, std::size_t profile,
@@ -111,8 +114,9 @@ class EdgeTraverser {
   /// `band_tables[p]`: the field's tabulated band means for profiles[p]'s
   /// unclipped band, or null (netcdf fields only; null for the others).
   using Kernel = void (*)(const CurrentField& field, const TraverseSettings& settings, Vec2 a, Vec2 b,
-                          double t0, double cutoff, const DiveProfile* profiles, const Vec2* const* band_tables,
-                          std::size_t count, double* out, TraverseCounters& counters);
+                          double t0, double cutoff, bool bound_cut_offs, const DiveProfile* profiles,
+                          const Vec2* const* band_tables, std::size_t count, double* out,
+                          TraverseCounters& counters);
 
  private:
   std::shared_ptr<const CurrentField> field_;

@@ -609,6 +609,7 @@ class MpiWorker {
   MpiWorker(const Planner* planner, std::vector<const EdgeTraverser*> traversers, const ExecutorConfig& config,
             int rank)
       : planner_(planner), traversers_(std::move(traversers)), config_(config), rank_(rank),
+        scenario_worker_(planner == nullptr),
         sleeping_(config.idle.kind == IdlePolicy::Kind::sleep),
         arena_(std::max(1, config.threads_per_worker)) {}
 
@@ -747,7 +748,10 @@ class MpiWorker {
       const auto first = static_cast<std::size_t>(d[5]);
       const auto count = static_cast<std::size_t>(d[6]);
       const EdgeTraverser& traverser = *traversers_[static_cast<std::size_t>(d[8])];
-      traverser.travel_times({d[0], d[1]}, {d[2], d[3]}, d[4], first, {&result_[offsets_[i]], count}, c, d[7]);
+      // The robust search's flights report bounds past their cut-offs (its
+      // flight memory keeps them), as the local scenario executors do.
+      traverser.travel_times({d[0], d[1]}, {d[2], d[3]}, d[4], first, {&result_[offsets_[i]], count}, c, d[7],
+                             scenario_worker_);
     };
     for (std::size_t i = 0; i < chunks; ++i) count_task();
     if (chunks > 1 && config_.threads_per_worker > 1) {
@@ -815,6 +819,7 @@ class MpiWorker {
   std::vector<const EdgeTraverser*> traversers_;
   ExecutorConfig config_;
   int rank_;
+  bool scenario_worker_;  // serves the robust search (no planner)
   bool sleeping_;
   tbb::task_arena arena_;
   std::uint64_t tasks_done_ = 0;

@@ -35,6 +35,38 @@ struct QueueEntry {
   }
 };
 
+// What the flights of one (edge, profile, scenario) proved: departing at t0,
+// an arrival no earlier than b (the arrival itself, or the bound of a flight
+// cut off). Kept as a staircase, t0 and b both increasing: by FIFO, a
+// departure at t or later arrives no earlier than the b of the last t0 <= t.
+class FlightMemory {
+ public:
+  void add(double t0, double b) {
+    auto at = std::upper_bound(steps_.begin(), steps_.end(), t0, [](double t, const Step& s) { return t < s.t0; });
+    if (at != steps_.begin() && std::prev(at)->b >= b) return;  // an earlier departure proved as much
+    if (at != steps_.begin() && std::prev(at)->t0 == t0) at = steps_.erase(std::prev(at));
+    at = steps_.insert(at, {t0, b});
+    auto end = std::next(at);
+    while (end != steps_.end() && end->b <= b) ++end;  // later departures that prove no more
+    steps_.erase(std::next(at), end);
+  }
+  // The earliest arrival a departure at t can have, less 1e-6 of the travel
+  // time for the integrations' own departures from FIFO; -infinity: unknown.
+  [[nodiscard]] double earliest(double t) const {
+    auto at = std::upper_bound(steps_.begin(), steps_.end(), t, [](double x, const Step& s) { return x < s.t0; });
+    if (at == steps_.begin()) return -std::numeric_limits<double>::infinity();
+    const Step& s = *std::prev(at);
+    return s.b - 1e-6 * (s.b - s.t0);
+  }
+
+ private:
+  struct Step {
+    double t0;
+    double b;
+  };
+  std::vector<Step> steps_;
+};
+
 // a <= b in every component.
 bool no_later(const double* a, const double* b, std::size_t k) noexcept {
   for (std::size_t i = 0; i < k; ++i) {
@@ -198,6 +230,23 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     std::vector<std::uint32_t> rivals;           // labels at a head that may dominate its pairs
     std::vector<std::size_t> known, open;        // the other scenarios, flown and not yet
     std::uint64_t batches = 0, evaluations = 0;  // flown alone
+    std::uint64_t remembered = 0;                // pairs the flight memory dropped
+    std::vector<std::uint32_t> flown_at;         // [c * K + k] of the pairs flown in a speculation
+  };
+
+  // The flight memory of u's out-edges: [(head index * P + p) * K + k];
+  // read by the expansions (also when several run at once) and written only
+  // between them. It pays where a node is expanded many times (hundreds of
+  // labels per node in the exact search); with a few its bookkeeping costs
+  // more than the flights it saves (options.memory_after).
+  std::vector<std::vector<FlightMemory>> memory(options.memory_after > 0 ? n : 0);
+  std::vector<std::uint32_t> expansions(memory.empty() ? 0 : n, 0);
+  const auto remember = [&](NodeId u, std::size_t c, std::size_t k, double depart_k, double arrival) {
+    if (memory.empty() || !(arrival < infeasible_time)) return;
+    std::vector<FlightMemory>& mine = memory[u];
+    if (mine.empty() && expansions[u] < options.memory_after) return;
+    if (mine.empty()) mine.resize(degree_max * P * K);
+    mine[c * K + k].add(depart_k, arrival);
   };
 
   // Sets up the expansion of `label` against the search's current state.
@@ -214,6 +263,8 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     e.cand.assign(e.count * K, infeasible_time);
     e.alive.assign(e.count, 1);
     e.round = 0;
+    e.remembered = 0;
+    e.flown_at.clear();
     // A lower bound on the arrival at each head in each scenario: no earlier
     // than the departure plus the drop of the consistent bound (less a
     // rounding margin, so that it never exceeds the true arrival).
@@ -311,6 +362,11 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         cutoff = std::min(cutoff, by_labels);
       } else {
         cutoff = std::min(cutoff, e.head_cutoff[head]);
+      }
+      if (!memory.empty() && !memory[e.u].empty() && memory[e.u][c * K + k].earliest(e.own[k]) > cutoff) {
+        e.alive[c] = 0;  // as its flight would end: past the cut-off
+        ++e.remembered;
+        continue;
       }
       e.tasks.push_back({e.u, v, static_cast<std::uint32_t>(c % P), e.own[k], cutoff});
       e.task_candidate.push_back(static_cast<std::uint32_t>(c));
@@ -432,6 +488,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
             const std::size_t c = e.task_candidate[t];
             s.value[c * K + k] = e.results[t];
             s.cutoff[c * K + k] = e.tasks[t].cutoff;
+            e.flown_at.push_back(static_cast<std::uint32_t>(c * K + k));
           }
           apply_round(e, e.results.data());
         }
@@ -470,10 +527,19 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
           const std::size_t c = e.task_candidate[t];
           s.value[c * K + k] = batch_results[at + t];
           s.cutoff[c * K + k] = e.tasks[t].cutoff;
+          e.flown_at.push_back(static_cast<std::uint32_t>(c * K + k));
         }
         apply_round(e, batch_results.data() + at);
         at += e.tasks.size();
       }
+    }
+    // What the members flew is remembered once all have flown (so that every
+    // member, at once or round by round, saw the same memory).
+    for (std::size_t i = 0; i < members; ++i) {
+      const Expansion& e = group[i];
+      const Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
+      stats.remembered += e.remembered;
+      for (const std::uint32_t at : e.flown_at) remember(e.u, at / K, at % K, e.own[at % K], s.value[at]);
     }
     for (std::size_t i = 0; i < members; ++i) {
       Speculated& s = slots[static_cast<std::size_t>(slot_of[group[i].label])];
@@ -514,6 +580,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       continue;
     }
     labels[top.label].expanded = true;
+    if (!expansions.empty()) ++expansions[top.node];
     ++stats.labels_expanded;
     if (options.progress && (stats.labels_expanded & 63u) == 0) {
       options.progress->on_progress(stats.labels_expanded, graph.node_count());
@@ -537,7 +604,8 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         if (slot >= 0) {
           const Speculated& s = slots[static_cast<std::size_t>(slot)];
           const std::size_t at = static_cast<std::size_t>(ex.task_candidate[i]) * K + k;
-          if (s.value[at] < infeasible_time || s.cutoff[at] >= ex.tasks[i].cutoff) {
+          // An arrival (finite, by its cut-off), or a cut-off no smaller than now.
+          if ((s.value[at] < infeasible_time && s.value[at] <= s.cutoff[at]) || s.cutoff[at] >= ex.tasks[i].cutoff) {
             results[i] = s.value[at];
             continue;
           }
@@ -550,10 +618,14 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         costs.evaluate(k, missed, missed_results);
         ++stats.batches;
         stats.evaluations += missed.size();
-        for (std::size_t i = 0; i < missed.size(); ++i) results[missed_at[i]] = missed_results[i];
+        for (std::size_t i = 0; i < missed.size(); ++i) {
+          results[missed_at[i]] = missed_results[i];
+          remember(ex.u, ex.task_candidate[missed_at[i]], k, ex.own[k], missed_results[i]);
+        }
       }
       apply_round(ex, results.data());
     }
+    if (!speculated_as_is) stats.remembered += ex.remembered;
     release(top.label);
     const NodeId u = top.node;
     for (std::size_t c = 0; c < ex.count; ++c) {

@@ -73,7 +73,8 @@ class LocalScenarioExecutor : public ScenarioExecutor {
       throw Error(ErrorCode::internal, "scenario executor: begin_search was not called for this graph");
     }
     const std::span<double> out = arrivals.subspan(run.first, run.count);
-    traverser.travel_times(positions_[t.from], positions_[t.to], t.depart, t.profile, out, counters, t.cutoff);
+    // Bounds for the cut-off flights: the search's flight memory keeps them.
+    traverser.travel_times(positions_[t.from], positions_[t.to], t.depart, t.profile, out, counters, t.cutoff, true);
     for (double& a : out) a = t.depart + a;  // as the plain search: departure + travel time
   }
   virtual void run_all(std::span<const Run> runs, std::span<const ScenarioEdgeTask> tasks,

@@ -145,8 +145,8 @@ struct NoPhases {};
 // profile at a time, while the lanes' independent chains overlap.
 template <class Field>
 void integrate_edge(const CurrentField& base, const TraverseSettings& settings, Vec2 a, Vec2 b, double t0,
-                    double cutoff, const DiveProfile* profiles, const Vec2* const* band_tables, std::size_t count,
-                    double* out, TraverseCounters& counters) {
+                    double cutoff, bool bound_cut_offs, const DiveProfile* profiles, const Vec2* const* band_tables,
+                    std::size_t count, double* out, TraverseCounters& counters) {
   constexpr bool netcdf = std::is_same_v<Field, field::NetcdfField>;
   constexpr bool jet = std::is_same_v<Field, field::MeanderingJetField>;
   using Phases = std::conditional_t<jet, field::MeanderingJetField::Phases, NoPhases>;
@@ -213,6 +213,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
     bool last = false;
     bool stages_ok = false;
     bool feasible = false;
+    bool cut = false;  // stopped by the cut-off (not infeasible): `least` bounds its travel time
     bool active = false;
     [[maybe_unused]] std::conditional_t<netcdf, field::NetcdfField::ColumnMemo, NoColumnMemo> column_memo;
     // The jet's phases at (s, t), and at the step's end (k7) until it is accepted.
@@ -244,7 +245,13 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
   };
   const auto finish = [&](Lane& lane) noexcept {
     counters.integration_steps += lane.attempts;
-    out[lane.profile] = lane.feasible ? std::max(lane.t - t0, lane.least) : infeasible_time;
+    double result = infeasible_time;
+    if (lane.feasible) {
+      result = std::max(lane.t - t0, lane.least);
+    } else if (lane.cut && bound_cut_offs) {
+      result = lane.least;
+    }
+    out[lane.profile] = result;
     if (lane.seen_slot < remembered) seen_steps[lane.seen_slot] = lane.attempts;
     lane.active = false;
     lane.stages_ok = false;
@@ -328,7 +335,8 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
         ln.s = 0.0;
         ln.t = t0;
         ln.least = length * ln.least_pace;
-        ln.k1 = t0 + ln.least > cutoff ? 0.0 : pace(ln, 0.0, t0, &ln.anchor);  // 0: infeasible, as pace reports it
+        ln.cut = t0 + ln.least > cutoff;
+        ln.k1 = ln.cut ? 0.0 : pace(ln, 0.0, t0, &ln.anchor);  // 0: infeasible, as pace reports it
         ln.feasible = ln.k1 != 0.0;
         ln.attempts = 0;
         // The first step follows the pace's rate of change at the start (as ode45
@@ -429,6 +437,7 @@ void integrate_edge(const CurrentField& base, const TraverseSettings& settings, 
               // travel time), so a caller can tell exactly whether a result holds
               // under a smaller cutoff.
               ln.feasible = false;
+              ln.cut = true;
               stopped = true;
             }
           }
@@ -507,8 +516,8 @@ int EdgeTraverser::steps_for_length(double length) const noexcept {
 }
 
 void EdgeTraverser::travel_times(Vec2 a, Vec2 b, double t0, std::size_t first, std::span<double> out,
-                                 TraverseCounters& counters, double cutoff) const {
-  kernel_(*field_, settings_, a, b, t0, cutoff, profiles_.data() + first,
+                                 TraverseCounters& counters, double cutoff, bool bound_cut_offs) const {
+  kernel_(*field_, settings_, a, b, t0, cutoff, bound_cut_offs, profiles_.data() + first,
           band_table_of_.empty() ? nullptr : band_table_of_.data() + first, out.size(), out.data(), counters);
 }
 
