@@ -249,6 +249,20 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     mine[c * K + k].add(depart_k, arrival);
   };
 
+  // A head that no pair can serve is not flown at all: the earliest
+  // arrivals already cannot beat the best route, or a label there is no
+  // later than them in every scenario (so it dominates every pair).
+  const auto hopeless_head = [&](const Expansion& e, std::size_t i) {
+    const double* ea = &e.earliest[i * K];
+    // (An infinite earliest arrival: an edge that no profile can fly.)
+    const double head_key = key_of(ea, e.heads[i]);
+    bool hopeless = head_key > best || !(head_key < infeasible_time);
+    for (std::size_t j = 0; j < at_node[e.heads[i]].size() && !hopeless; ++j) {
+      hopeless = no_later(&arrivals[static_cast<std::size_t>(at_node[e.heads[i]][j]) * K], ea, K);
+    }
+    return hopeless;
+  };
+
   // Sets up the expansion of `label` against the search's current state.
   const auto begin_expansion = [&](Expansion& e, std::uint32_t label) {
     e.label = label;
@@ -284,18 +298,8 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
         }
         e.earliest[i * K + k] = least;
       }
-      // A head that no pair can serve is not flown at all: the earliest
-      // arrivals already cannot beat the best route, or a label there is no
-      // later than them in every scenario (so it dominates every pair).
-      const double* ea = &e.earliest[i * K];
-      // (An infinite earliest arrival: an edge that no profile can fly.)
-      const double head_key = key_of(ea, e.heads[i]);
-      bool hopeless = head_key > best || !(head_key < infeasible_time);
-      for (std::size_t j = 0; j < at_node[e.heads[i]].size() && !hopeless; ++j) {
-        hopeless = no_later(&arrivals[static_cast<std::size_t>(at_node[e.heads[i]][j]) * K], ea, K);
-      }
-      if (hopeless) std::fill(e.alive.begin() + static_cast<std::ptrdiff_t>(i * P),
-                              e.alive.begin() + static_cast<std::ptrdiff_t>((i + 1) * P), 0);
+      if (hopeless_head(e, i)) std::fill(e.alive.begin() + static_cast<std::ptrdiff_t>(i * P),
+                                         e.alive.begin() + static_cast<std::ptrdiff_t>((i + 1) * P), 0);
     }
     // For the worst case, the scenario whose bound on the objective is
     // largest at u goes first (ties: the lower index): it is the one most
@@ -549,15 +553,37 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       for (std::size_t h_at = 0; h_at < s.state.degree; ++h_at) s.head_versions.push_back(version[s.state.heads[h_at]]);
     }
   };
-  // The speculated expansion of a label, if nothing it depended on changed.
-  const auto unchanged = [&](std::int32_t slot) {
-    if (slot < 0) return false;
-    const Speculated& s = slots[static_cast<std::size_t>(slot)];
-    if (s.best_then != best) return false;
-    for (std::size_t i = 0; i < s.state.degree; ++i) {
-      if (version[s.state.heads[i]] != s.head_versions[i]) return false;
+  // A label's speculated expansion, where `best` has not changed since: the
+  // pairs of each head depend only on it and on that head's labels, so the
+  // heads whose labels did not change keep their pairs as speculated, and
+  // the others' start over (returns whether any does; `kept` holds the
+  // former's pairs, out of the rounds until restore_kept).
+  std::vector<char> kept;
+  const auto take_speculated = [&](Expansion& e, Speculated& s) {
+    std::swap(e, s.state);
+    e.remembered = 0;
+    kept.assign(e.count, 0);
+    bool again = false;
+    for (std::size_t i = 0; i < e.degree; ++i) {
+      const bool changed = version[e.heads[i]] != s.head_versions[i];
+      for (std::size_t c = i * P; c < (i + 1) * P; ++c) {
+        if (changed) {
+          e.alive[c] = 1;
+          std::fill_n(&e.cand[c * K], K, infeasible_time);
+        } else {
+          kept[c] = e.alive[c];
+          e.alive[c] = 0;
+        }
+      }
+      if (changed && hopeless_head(e, i)) std::fill_n(&e.alive[i * P], P, char{0});
+      again = again || changed;
     }
-    return true;
+    e.round = 0;
+    e.flown.assign(K, 0);
+    return again;
+  };
+  const auto restore_kept = [&](Expansion& e) {
+    for (std::size_t c = 0; c < e.count; ++c) e.alive[c] = e.alive[c] || kept[c];
   };
 
   Expansion ex;
@@ -587,13 +613,14 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
     }
     if (lookahead > 1 && slot_index(top.label) < 0) speculate(top.label);
     const std::int32_t slot = slot_index(top.label);
-    const bool speculated_as_is = unchanged(slot);
-    if (speculated_as_is) {
-      std::swap(ex, slots[static_cast<std::size_t>(slot)].state);
+    const bool speculated = slot >= 0 && slots[static_cast<std::size_t>(slot)].best_then == best;
+    bool fly = true;
+    if (speculated) {
+      fly = take_speculated(ex, slots[static_cast<std::size_t>(slot)]);
     } else {
       begin_expansion(ex, top.label);
     }
-    for (std::size_t round = 0; round < K && !speculated_as_is; ++round) {
+    for (std::size_t round = 0; round < K && fly; ++round) {
       round_tasks(ex);
       if (ex.tasks.empty()) break;
       const std::size_t k = ex.order[round];
@@ -625,7 +652,8 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       }
       apply_round(ex, results.data());
     }
-    if (!speculated_as_is) stats.remembered += ex.remembered;
+    stats.remembered += ex.remembered;
+    if (speculated) restore_kept(ex);
     release(top.label);
     const NodeId u = top.node;
     for (std::size_t c = 0; c < ex.count; ++c) {
