@@ -655,6 +655,27 @@ TEST(ScenarioPlanner, ALabelCapReportsBoundsThatHoldTheOptimum) {
   EXPECT_GE(capped.scenarios->lower_bound, latest_own);
 }
 
+// Regression: with 4 workers the incumbent plans the own optima four at a
+// time, past the first that serves; the bound took those too (7.673 here
+// against 7.191 serially). It takes what the serial order plans.
+TEST(ScenarioPlanner, ALabelCapsBoundIsTheSameOnAnyExecutor) {
+  const ScenarioPlanner planner(
+      without_refinement(read_mission(source_path("tests/data/scenarios/coarse-k10-expected.xml"))));
+  ScenarioRequest request;
+  request.max_labels_per_node = 2;
+  const PlanResult serial = planner.plan(request);
+  ExecutorConfig config;
+  config.kind = ExecutorKind::threads;
+  config.workers = 4;
+  const std::unique_ptr<ScenarioExecutor> threads = make_scenario_executor(planner.traversers(), config);
+  request.executor = threads.get();
+  const PlanResult parallel = planner.plan(request);
+  ASSERT_EQ(serial.status, SearchStatus::ok);
+  expect_same_route(serial, parallel, false);
+  EXPECT_LT(serial.scenarios->lower_bound, serial.scenarios->value);  // a gap, so the bound shows
+  EXPECT_EQ(parallel.scenarios->lower_bound, serial.scenarios->lower_bound);
+}
+
 TEST(ScenarioPlanner, ExpectedObjectiveIsNoWorseThanTheWorstCaseRouteOnAverage) {
   // A property of the exact search on the graph.
   Mission m = without_refinement(read_mission(source_path("tests/data/scenarios/small-k3.xml")));

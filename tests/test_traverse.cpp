@@ -690,36 +690,42 @@ TEST(EdgeTraverser, CutoffStopsAtTheStepThatPassesIt) {
 
 // A cut-off's bound is what the robust search remembers of a flight (its
 // flight memory): no later departure on that edge with that profile arrives
-// before it (FIFO), within the search's margin of 1e-6 of the travel time.
-// Infeasible profiles stay infeasible without a cut-off.
+// before it (FIFO), within the search's margin of the travel time for the
+// integration's tolerance (the default, and a coarse one).
 TEST(EdgeTraverser, CutOffBoundsHoldForLaterDepartures) {
-  const EdgeTraverser tr(paper_jet(), paper_profiles(), default_settings());
-  const std::uint64_t seed = auvplan::testing::test_seed();
-  SCOPED_TRACE("seed " + std::to_string(seed));
-  RandomEdges edges(seed + 11, 1.1);
-  std::mt19937_64 rng(seed + 12);
-  std::uniform_real_distribution<double> later(0.0, 1.5), fraction(0.3, 0.99);
-  int bounded = 0;
-  for (int edge = 0; edge < 30; ++edge) {
-    const RandomEdge e = edges.next();
-    for (std::size_t p = 0; p < tr.profile_count(); p += 3) {
-      const Timed full = timed(tr, e.a, e.b, e.t0, p, kInf, true);
-      if (!std::isfinite(full.time)) continue;
-      const double cutoff = e.t0 + fraction(rng) * full.time;
-      const Timed cut = timed(tr, e.a, e.b, e.t0, p, cutoff, true);
-      ASSERT_TRUE(std::isfinite(cut.time));
-      EXPECT_GT(e.t0 + cut.time, cutoff);
-      EXPECT_LE(cut.time, full.time);
-      for (int i = 0; i < 4; ++i) {
-        const double t1 = e.t0 + later(rng);
-        const Timed next = timed(tr, e.a, e.b, t1, p);
-        if (!std::isfinite(next.time)) continue;
-        ++bounded;
-        EXPECT_GE(t1 + next.time, e.t0 + cut.time * (1.0 - 1e-6)) << "edge " << edge << " profile " << p;
+  for (const double tolerance : {default_settings().tolerance, 1e-4}) {
+    SCOPED_TRACE("tolerance " + std::to_string(tolerance));
+    TraverseSettings coarse = default_settings();
+    coarse.tolerance = tolerance;
+    const EdgeTraverser tr(paper_jet(), paper_profiles(), coarse);
+    const double margin = fifo_margin(coarse);
+    const std::uint64_t seed = auvplan::testing::test_seed();
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    RandomEdges edges(seed + 11, 1.1);
+    std::mt19937_64 rng(seed + 12);
+    std::uniform_real_distribution<double> later(0.0, 1.5), fraction(0.3, 0.99);
+    int bounded = 0;
+    for (int edge = 0; edge < 30; ++edge) {
+      const RandomEdge e = edges.next();
+      for (std::size_t p = 0; p < tr.profile_count(); p += 3) {
+        const Timed full = timed(tr, e.a, e.b, e.t0, p, kInf, true);
+        if (!std::isfinite(full.time)) continue;
+        const double cutoff = e.t0 + fraction(rng) * full.time;
+        const Timed cut = timed(tr, e.a, e.b, e.t0, p, cutoff, true);
+        ASSERT_TRUE(std::isfinite(cut.time));
+        EXPECT_GT(e.t0 + cut.time, cutoff);
+        EXPECT_LE(cut.time, full.time);
+        for (int i = 0; i < 4; ++i) {
+          const double t1 = e.t0 + later(rng);
+          const Timed next = timed(tr, e.a, e.b, t1, p);
+          if (!std::isfinite(next.time)) continue;
+          ++bounded;
+          EXPECT_GE(t1 + next.time, e.t0 + cut.time * (1.0 - margin)) << "edge " << edge << " profile " << p;
+        }
       }
     }
+    EXPECT_GT(bounded, 300);
   }
-  EXPECT_GT(bounded, 300);
 }
 
 // On the jet: a cut-off just above a profile's arrival changes nothing (time and

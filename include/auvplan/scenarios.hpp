@@ -59,7 +59,8 @@ class ScenarioCostBatch {
   virtual void for_each(std::size_t count, const std::function<void(std::size_t)>& job);
   /// Whether for_each's jobs may call evaluate themselves, at once (each call
   /// flown apart from the others'): then the search gives each speculated
-  /// label a job of its own. Thread-safety of evaluate alone is not implied.
+  /// label a job of its own. Only calls from for_each's jobs are meant; the
+  /// batch need not take evaluate from threads of its caller's own.
   [[nodiscard]] virtual bool concurrent() const noexcept { return false; }
 };
 
@@ -98,8 +99,12 @@ struct RobustSearchOptions {
   /// memory_after-th expansion on (1: from the first; 0: never): the
   /// bookkeeping pays only where a node is expanded many times. It changes
   /// the flights, never the labels or the route (where the flights are FIFO
-  /// to within 1e-6 of their travel time).
+  /// to within memory_margin of their travel time).
   std::uint32_t memory_after = 8;
+  /// What a remembered flight proves is taken less this fraction of its
+  /// travel time (dimensionless, >= 0): the integrations' own departures from
+  /// FIFO, which grow with their tolerance (auvplan/traverse.hpp's fifo_margin).
+  double memory_margin = 1e-6;
   /// Called every 64 labels expanded (on_progress: labels expanded, graph
   /// nodes) on the search's thread; an exception it throws (Cancelled) stops
   /// the search. Null: none.
@@ -115,7 +120,10 @@ struct RobustSearchStats {
   std::uint64_t dominated = 0;         // candidates dominated by a label of their node
   std::uint64_t batches = 0;           // batches handed to the ScenarioCostBatch
   std::uint64_t evaluations = 0;       // (edge, profile, scenario) triples asked for
-  std::uint64_t remembered = 0;        // triples not asked for: a flight memory showed them late
+  // Triples the flight memory showed late and dropped unflown (at lookahead
+  // 1 exactly the flights saved; with speculation a label's may be counted
+  // when speculated and again when expanded).
+  std::uint64_t remembered = 0;
   std::uint64_t nodes_labelled = 0;    // nodes that got at least one label
   std::uint64_t max_labels_per_node = 0;  // most labels a node held at once (expanded ones included)
   std::uint64_t labels_discarded = 0;     // labels dropped by the cap (approximation only)
@@ -238,6 +246,8 @@ class ScenarioPlanner {
  private:
   [[nodiscard]] PlanResult finish(const std::vector<Vec2>& positions, const std::vector<int>& profiles,
                                   const std::vector<double>& times, double depart) const;
+  /// The flight memory's margin for the scenarios' integration tolerances.
+  [[nodiscard]] double memory_margin() const noexcept;
   /// The first scenario's grid from another start; null for the mission's own.
   /// Throws InputError when the start is not in the water in every scenario.
   [[nodiscard]] std::shared_ptr<const Grid> grid_from(Vec2 start) const;

@@ -82,7 +82,8 @@ class EdgeTraverser {
   /// Travel times of profiles [first, first + out.size()) on the edge a -> b,
   /// departing at t0. Infeasible profiles get infeasible_time, and so do those
   /// whose arrival would be later than `cutoff` (an absolute time): their
-  /// integration stops there. Times that are returned do not depend on the cutoff.
+  /// integration stops there. Travel times that are returned (not bounds) do
+  /// not depend on the cutoff.
   /// With `bound_cut_offs`, a profile stopped by the cut-off gets instead a
   /// lower bound on its travel time (finite, and t0 plus it is past the
   /// cut-off): what the integration had proved when it stopped.
@@ -128,6 +129,12 @@ class EdgeTraverser {
   std::shared_ptr<const std::vector<std::vector<Vec2>>> band_tables_;
   std::vector<const Vec2*> band_table_of_;
 };
+
+/// How far, as a fraction of the travel time, two integrations of an edge
+/// with one profile at these settings may depart from FIFO (a later
+/// departure arriving earlier): 100 times the tolerance, at least 1e-6
+/// (tests/test_traverse.cpp checks it on the jet at two tolerances).
+[[nodiscard]] double fifo_margin(const TraverseSettings& settings) noexcept;
 
 /// Reduces travel times to the best profile: least time, ties to the lower index.
 [[nodiscard]] BestProfile best_of(std::span<const double> travel_times, std::size_t first_index = 0) noexcept;

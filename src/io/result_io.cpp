@@ -333,7 +333,8 @@ std::string result_json(const PlanResult& r, std::span<const DepartureCandidate>
     const ScenarioSummary& sc = *r.scenarios;
     j["objective"] = {{"kind", sc.objective}, {"value", finite_or_null(sc.value)}};
     if (sc.label_cap > 0) {
-      // An approximation: the optimum lies in [lower_bound, value].
+      // An approximation: no grid route is below lower_bound (unrefined, the
+      // optimum lies in [lower_bound, value]; a refined route may undercut it).
       j["objective"]["lower_bound"] = finite_or_null(sc.lower_bound);
       j["objective"]["label_cap"] = sc.label_cap;
       j["objective"]["labels_discarded"] = sc.labels_discarded;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -50,13 +51,14 @@ class FlightMemory {
     while (end != steps_.end() && end->b <= b) ++end;  // later departures that prove no more
     steps_.erase(std::next(at), end);
   }
-  // The earliest arrival a departure at t can have, less 1e-6 of the travel
-  // time for the integrations' own departures from FIFO; -infinity: unknown.
-  [[nodiscard]] double earliest(double t) const {
+  // The earliest arrival a departure at t can have, less `margin` of the
+  // travel time for the integrations' own departures from FIFO; -infinity:
+  // unknown.
+  [[nodiscard]] double earliest(double t, double margin) const {
     auto at = std::upper_bound(steps_.begin(), steps_.end(), t, [](double x, const Step& s) { return x < s.t0; });
     if (at == steps_.begin()) return -std::numeric_limits<double>::infinity();
     const Step& s = *std::prev(at);
-    return s.b - 1e-6 * (s.b - s.t0);
+    return s.b - margin * (s.b - s.t0);
   }
 
  private:
@@ -236,16 +238,25 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
 
   // The flight memory of u's out-edges: [(head index * P + p) * K + k];
   // read by the expansions (also when several run at once) and written only
-  // between them. It pays where a node is expanded many times (hundreds of
+  // on the search's thread: after a whole speculation, and by an expansion
+  // between its rounds (each round reads another scenario's entries). It pays where a node is expanded many times (hundreds of
   // labels per node in the exact search); with a few its bookkeeping costs
   // more than the flights it saves (options.memory_after).
   std::vector<std::vector<FlightMemory>> memory(options.memory_after > 0 ? n : 0);
   std::vector<std::uint32_t> expansions(memory.empty() ? 0 : n, 0);
+  // At most 16 Mi staircases in all (384 MiB empty; 5,000 nodes at degree
+  // 16, 20 profiles, K = 10): nodes past that go without, as the edge-bound
+  // table does past its budget (what is remembered only saves flights).
+  constexpr std::size_t memory_budget = std::size_t{16} << 20;
+  std::size_t memory_used = 0;
   const auto remember = [&](NodeId u, std::size_t c, std::size_t k, double depart_k, double arrival) {
     if (memory.empty() || !(arrival < infeasible_time)) return;
     std::vector<FlightMemory>& mine = memory[u];
-    if (mine.empty() && expansions[u] < options.memory_after) return;
-    if (mine.empty()) mine.resize(degree_max * P * K);
+    if (mine.empty()) {
+      if (expansions[u] < options.memory_after || memory_used + degree_max * P * K > memory_budget) return;
+      mine.resize(degree_max * P * K);
+      memory_used += mine.size();
+    }
     mine[c * K + k].add(depart_k, arrival);
   };
 
@@ -367,7 +378,7 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       } else {
         cutoff = std::min(cutoff, e.head_cutoff[head]);
       }
-      if (!memory.empty() && !memory[e.u].empty() && memory[e.u][c * K + k].earliest(e.own[k]) > cutoff) {
+      if (!memory.empty() && !memory[e.u].empty() && memory[e.u][c * K + k].earliest(e.own[k], options.memory_margin) > cutoff) {
         e.alive[c] = 0;  // as its flight would end: past the cut-off
         ++e.remembered;
         continue;
@@ -398,8 +409,9 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
   // so their cut-offs then are no tighter than when they are expanded: an
   // arrival kept then was flown now, and exactly (a traverser's returned
   // times do not depend on the cut-off). What a later label cap changed is
-  // flown again: a result is used only if it is finite or was cut off at no
-  // less than the cut-off asked for now.
+  // flown again: a result is used only if it is an arrival (finite and by
+  // its cut-off) or was cut off at no less than the cut-off asked for now.
+  // (A flight cut off may report a finite bound past its cut-off.)
   struct Speculated {
     std::vector<double> value;   // [c * K + k]
     std::vector<double> cutoff;  // the cut-off it was flown under; -infinity: not flown

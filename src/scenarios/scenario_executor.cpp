@@ -126,9 +126,12 @@ class ThreadScenarioExecutor final : public LocalScenarioExecutor {
             },
             tbb::simple_partitioner());
       });
-    } catch (...) {
+    } catch (const Error&) {
       AUVPLAN_TSAN_END_ROUND();
       throw;
+    } catch (const std::exception& e) {  // as run_all's: a failed worker, exit 5
+      AUVPLAN_TSAN_END_ROUND();
+      throw Error(ErrorCode::worker_failed, std::string("worker thread failed: ") + e.what());
     }
     AUVPLAN_TSAN_END_ROUND();
   }

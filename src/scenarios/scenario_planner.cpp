@@ -95,6 +95,12 @@ ScenarioPlanner::ScenarioPlanner(Mission mission) : mission_(std::move(mission))
 
 ScenarioPlanner::~ScenarioPlanner() = default;
 
+double ScenarioPlanner::memory_margin() const noexcept {
+  double margin = 0.0;
+  for (const auto& p : planners_) margin = std::max(margin, fifo_margin(p->traverser().settings()));
+  return margin;
+}
+
 std::vector<const EdgeTraverser*> ScenarioPlanner::traversers() const {
   std::vector<const EdgeTraverser*> out;
   for (const auto& p : planners_) out.push_back(&p->traverser());
@@ -146,6 +152,7 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
   const double depart = request.depart_time.value_or(mission_.start_time);
 
   RobustSearchOptions options;
+  options.memory_margin = memory_margin();
   options.objective = mission_.scenarios->objective;
   options.weights = weights_;
   options.profiles = profiles().size();
@@ -247,6 +254,9 @@ PlanResult ScenarioPlanner::plan(const ScenarioRequest& request) const {
           options.incumbent = value[j];
           stop = true;
         }
+        // The bound below takes the own optima that the serial order plans,
+        // not those a wider chunk planned beyond it: the same on any executor.
+        if (stop) std::fill(own_arrival.begin() + static_cast<std::ptrdiff_t>(j + 1), own_arrival.end(), -infeasible_time);
       }
     }
   }
@@ -385,6 +395,7 @@ RobustSearchOutcome ScenarioPlanner::route_profiles(const std::vector<Vec2>& pos
   const std::unique_ptr<ScenarioExecutor> executor = make_scenario_executor(traversers(), ExecutorConfig{});
   executor->begin_search(positions);
   RobustSearchOptions search;
+  search.memory_margin = memory_margin();
   search.objective = mission_.scenarios->objective;
   search.weights = weights_;
   search.profiles = profiles().size();

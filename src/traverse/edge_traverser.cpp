@@ -565,6 +565,8 @@ EdgeKinematics EdgeTraverser::kinematics(Vec2 a, Vec2 b, Vec2 p, double t, std::
   return k;
 }
 
+double fifo_margin(const TraverseSettings& settings) noexcept { return std::max(1e-6, 100.0 * settings.tolerance); }
+
 BestProfile best_of(std::span<const double> travel_times, std::size_t first_index) noexcept {
   BestProfile best;
   for (std::size_t i = 0; i < travel_times.size(); ++i) {
