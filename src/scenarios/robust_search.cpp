@@ -482,6 +482,18 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       s.value.assign(e.count * K, infeasible_time);
       s.cutoff.assign(e.count * K, -infeasible_time);
     };
+    // A member's round flown: its arrivals kept in its slot, then taken in.
+    const auto keep_round = [&](Expansion& e, const double* results) {
+      Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
+      const std::size_t k = e.order[e.round];
+      for (std::size_t t = 0; t < e.tasks.size(); ++t) {
+        const std::size_t at = static_cast<std::size_t>(e.task_candidate[t]) * K + k;
+        s.value[at] = results[t];
+        s.cutoff[at] = e.tasks[t].cutoff;
+        e.flown_at.push_back(static_cast<std::uint32_t>(at));
+      }
+      apply_round(e, results);
+    };
     const bool at_once = costs.concurrent() && members > 1;
     if (at_once) {
       // Each member on its own, all at once: a member reads the search's
@@ -490,23 +502,15 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       costs.for_each(members, [&](std::size_t i) {
         prepare(i);
         Expansion& e = group[i];
-        Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
         e.batches = e.evaluations = 0;
         for (std::size_t round = 0; round < K; ++round) {
           round_tasks(e);
           if (e.tasks.empty()) break;
-          const std::size_t k = e.order[round];
           e.results.resize(e.tasks.size());
-          costs.evaluate(k, e.tasks, e.results);
+          costs.evaluate(e.order[round], e.tasks, e.results);
           ++e.batches;
           e.evaluations += e.tasks.size();
-          for (std::size_t t = 0; t < e.tasks.size(); ++t) {
-            const std::size_t c = e.task_candidate[t];
-            s.value[c * K + k] = e.results[t];
-            s.cutoff[c * K + k] = e.tasks[t].cutoff;
-            e.flown_at.push_back(static_cast<std::uint32_t>(c * K + k));
-          }
-          apply_round(e, e.results.data());
+          keep_round(e, e.results.data());
         }
       });
       // As counted round by round: a round's batch holds every member still flying.
@@ -536,29 +540,18 @@ RobustSearchOutcome robust_search(const SearchGraph& graph, NodeId start, NodeId
       stats.evaluations += batch.size();
       std::size_t at = 0;
       for (std::size_t i = 0; i < members; ++i) {
-        Expansion& e = group[i];
-        Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
-        const std::size_t k = e.order[round];
-        for (std::size_t t = 0; t < e.tasks.size(); ++t) {
-          const std::size_t c = e.task_candidate[t];
-          s.value[c * K + k] = batch_results[at + t];
-          s.cutoff[c * K + k] = e.tasks[t].cutoff;
-          e.flown_at.push_back(static_cast<std::uint32_t>(c * K + k));
-        }
-        apply_round(e, batch_results.data() + at);
-        at += e.tasks.size();
+        const std::size_t flown = group[i].tasks.size();
+        keep_round(group[i], batch_results.data() + at);
+        at += flown;
       }
     }
     // What the members flew is remembered once all have flown (so that every
-    // member, at once or round by round, saw the same memory).
+    // member, at once or round by round, saw the same memory); each is kept.
     for (std::size_t i = 0; i < members; ++i) {
       const Expansion& e = group[i];
-      const Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
+      Speculated& s = slots[static_cast<std::size_t>(slot_of[e.label])];
       stats.remembered += e.remembered;
       for (const std::uint32_t at : e.flown_at) remember(e.u, at / K, at % K, e.own[at % K], s.value[at]);
-    }
-    for (std::size_t i = 0; i < members; ++i) {
-      Speculated& s = slots[static_cast<std::size_t>(slot_of[group[i].label])];
       std::swap(s.state, group[i]);
       s.best_then = best;
       s.head_versions.clear();
